@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(roughcool VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Kinetic theory and simulation of granular gases of rough spheres with Coulomb friction")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(roughcool_is_top_level ON)
+else()
+  set(roughcool_is_top_level OFF)
+endif()
+option(ROUGHCOOL_BUILD_TESTS "Build the test suite" ${roughcool_is_top_level})
+option(ROUGHCOOL_BUILD_BENCH "Build the benchmarks" ${roughcool_is_top_level})
+option(ROUGHCOOL_BUILD_APPS "Build the roughcool command line tool" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(roughcoolDependencies)
+include(GNUInstallDirs)
+
+add_subdirectory(theory)
+add_subdirectory(sim)
+add_subdirectory(compare)
+if(ROUGHCOOL_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(ROUGHCOOL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ROUGHCOOL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(roughcoolInstall)

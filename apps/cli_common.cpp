@@ -1,0 +1,53 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+
+void MaterialOptions::add_to(CLI::App& cmd) {
+  cmd.add_option("--eps", m.eps, "normal restitution coefficient epsilon: n.g' = -eps n.g, in [0, 1]")
+      ->capture_default_str();
+  cmd.add_option("--mu", m.mu,
+                 "Coulomb friction coefficient mu, in [0, inf]; 'inf' = constant tangential restitution beta0")
+      ->capture_default_str();
+  cmd.add_option("--beta0", m.beta0,
+                 "tangential restitution of sticking contacts, in (-1, 1]; -1 smooth, +1 perfectly rough")
+      ->capture_default_str();
+  cmd.add_option("--beta-min", m.beta_min,
+                 "floor on the tangential restitution (surface roughness, paper Sec. 4), in [-1, beta0]; "
+                 "-1 = no floor")
+      ->capture_default_str();
+  cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
+      ->capture_default_str();
+}
+
+Material MaterialOptions::get() const {
+  validate(m);
+  return m;
+}
+
+void OutputOptions::add_to(CLI::App& cmd, bool table) {
+  cmd.add_flag("--json", json, "print one JSON object on stdout (parameters, method, version and results)");
+  if (table) {
+    cmd.add_option("--format", format, "table format: csv (metadata as leading '#' lines) or json")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Format>{{"csv", Format::csv}, {"json", Format::json}},
+                                            CLI::ignore_case));
+    cmd.add_option("-o,--out", out_file, "write the table to FILE (atomically) instead of stdout");
+  }
+}
+
+void require_range(const std::string& name, double value, double lo, double hi, const std::string& allowed) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi)) throw InvalidParameter(name, allowed, value);
+}
+
+void require_increasing(const std::string& name, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i])) throw InvalidParameter(name, "finite, strictly increasing values", values[i]);
+    if (i > 0 && !(values[i] > values[i - 1]))
+      throw InvalidParameter(name, "strictly increasing values", values[i]);
+  }
+}
+
+}  // namespace roughcool::app

@@ -1,0 +1,35 @@
+#pragma once
+// Options shared by the subcommands, parsed once here into typed, validated structs.
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "roughcool/theory/material.hpp"
+
+namespace roughcool::app {
+
+/// --eps --mu --beta0 --beta-min --q. mu accepts "inf".
+struct MaterialOptions {
+  Material m;
+  void add_to(CLI::App& cmd);
+  /// Validated material (throws InvalidParameter).
+  Material get() const;
+};
+
+/// Output format of numeric subcommands.
+enum class Format { csv, json };
+
+struct OutputOptions {
+  Format format = Format::csv;
+  bool json = false;      ///< --json: one JSON object on stdout
+  std::string out_file;   ///< -o/--out FILE: write the table there instead of stdout
+  void add_to(CLI::App& cmd, bool table = true);
+  Format effective() const { return json ? Format::json : format; }
+};
+
+/// Checks a double is finite (NaN and inf are rejected) and inside [lo, hi]; throws InvalidParameter otherwise.
+void require_range(const std::string& name, double value, double lo, double hi, const std::string& allowed);
+/// Strictly increasing, finite list.
+void require_increasing(const std::string& name, const std::vector<double>& values);
+
+}  // namespace roughcool::app

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages roughcool needs to build, test and plot.
+# Run as root (or through sudo). Safe to run again.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libsundials-dev      # CVODE (BDF/Adams)
+  libgsl-dev           # GSL ODE steppers, QAG quadrature
+  libboost-dev         # Boost.Math, Boost.Multiprecision (header-only)
+  libeigen3-dev        # small fixed-size vectors, Newton systems
+  libfmt-dev           # formatting
+  libcli11-dev         # command line
+  nlohmann-json3-dev   # --json output, checkpoints metadata
+  catch2               # tests (v2.13)
+  librandom123-dev     # counter-based RNG streams (Philox)
+  gnuplot-nox          # plots in reports and benchmarks
+)
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+echo "roughcool: dependencies installed"

@@ -1,0 +1,18 @@
+# Finds every third-party package once, with a message that says what to install.
+macro(roughcool_require pkg)
+  find_package(${pkg} ${ARGN} QUIET)
+  if(NOT ${pkg}_FOUND)
+    message(FATAL_ERROR "roughcool needs ${pkg}. On Debian 12 run: sudo cmake/install-deps.sh")
+  endif()
+endmacro()
+
+roughcool_require(Eigen3 3.3 CONFIG)
+roughcool_require(Boost 1.74)
+roughcool_require(GSL)
+roughcool_require(fmt CONFIG)
+roughcool_require(Threads)
+include(roughcoolFindCVODE)
+if(ROUGHCOOL_BUILD_APPS)
+  roughcool_require(CLI11 CONFIG)
+  roughcool_require(nlohmann_json 3.2 CONFIG)
+endif()

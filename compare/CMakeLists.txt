@@ -1,0 +1,1 @@
+# roughcool::compare — theory against simulation (diagnostics and reports).

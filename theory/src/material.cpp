@@ -1,0 +1,17 @@
+#include "roughcool/theory/material.hpp"
+
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool {
+
+void validate(const Material& m) {
+  // Written as !(in range) so that NaN is rejected too.
+  if (!(m.eps >= 0.0 && m.eps <= 1.0)) throw InvalidParameter("eps", "[0, 1]", m.eps);
+  if (!(m.mu >= 0.0)) throw InvalidParameter("mu", "[0, inf]", m.mu);
+  if (!(m.beta0 > -1.0 && m.beta0 <= 1.0)) throw InvalidParameter("beta0", "(-1, 1]", m.beta0);
+  if (!(m.q > 0.0 && m.q <= 2.0 / 3.0)) throw InvalidParameter("q", "(0, 2/3]", m.q);
+  if (!(m.beta_min >= -1.0 && m.beta_min <= m.beta0))
+    throw InvalidParameter("beta_min", "[-1, beta0]", m.beta_min);
+}
+
+}  // namespace roughcool
