@@ -1,0 +1,62 @@
+#pragma once
+// Homogeneous-cooling-state rates, Eq. (18) of Herbst, Huthmann & Zippelius (2000), in the spec's
+// dimensionless units: T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t.
+//
+// The rates are homogeneous of degree 3/2 in (T, R):
+//     dT/dtau = T^{3/2} a_T(alpha),   dR/dtau = T^{3/2} a_R(alpha),   alpha = R / (q T),
+// so everything that depends on the material and on the ratio lives in the "reduced rates" (a_T, a_R).
+// Keeping the prefactor apart lets callers work with T down to 1e-300, where T^{3/2} underflows a double.
+#include <cstdint>
+
+#include "roughcool/theory/collision.hpp"
+#include "roughcool/theory/material.hpp"
+
+namespace roughcool {
+
+/// Reduced rates: dT/dtau = T^{3/2} trans, dR/dtau = T^{3/2} rot.
+struct ReducedRates {
+  double trans = 0;
+  double rot = 0;
+};
+
+/// The rates at a state, in every form a caller may need.
+struct HcsRates {
+  double dT_dtau = 0;     ///< may underflow to 0 for T below ~1e-200; use the log forms there
+  double dR_dtau = 0;
+  double dlnT_dtau = 0;   ///< T^{1/2} a_T
+  double dlnR_dtau = 0;   ///< T^{3/2} a_R / R (inf when R = 0 and rotation is being produced)
+  ReducedRates reduced;   ///< (a_T, a_R) at alpha = R/(qT)
+};
+
+/// Closed form of Eq. (18), rearranged so that it stays accurate in every limit (mu -> 0, mu = inf,
+/// alpha -> 0 and -> inf, beta0 -> -1) and extended to the beta_min floor (which the paper's Eq. (18) lacks).
+/// With u = sin^2(phi) (spec's variable), the collision integral reduces to the two moments
+///   A = int_0^1 eta(u) u du,  B = int_0^1 eta(u)^2 u du,
+///   a_T = -(1-eps^2)/4 + 2 (1+alpha) B - 2 A,   a_R = 2 (1+alpha) B / q - 2 alpha A,
+/// which are evaluated in closed form; see docs/theory.md for the derivation and the stable rearrangements.
+ReducedRates hcs_reduced_rates(const Material& m, double alpha);
+
+/// The same, together with the three terms whose sum makes each rate; the error bound of the closed form is
+/// relative to the largest of them (cancellation is intrinsic near a zero of the rate, e.g. at equipartition).
+struct RateTerms {
+  double normal = 0;      ///< -(1-eps^2)/4
+  double production = 0;  ///< 2 (1+alpha) B (trans) or 2 (1+alpha) B / q (rot)
+  double friction = 0;    ///< -2 A (trans) or -2 alpha A (rot)
+};
+struct ReducedRateTerms {
+  RateTerms trans, rot;
+};
+ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha);
+
+/// Rates at (T, R) from the closed form. T > 0, R >= 0.
+HcsRates hcs_rates(const Material& m, double T, double R);
+
+namespace detail {
+/// Eq. (18) exactly as printed (with cos(gamma0) in the arctan denominators). Kept to show where the printed
+/// form loses accuracy (0/0 at mu = inf, cancellation at mu -> 0); not used by the solver. No beta_min.
+ReducedRates printed_eq18(const Material& m, double alpha);
+/// (z - sin z) / 16 without cancellation: the sliding-branch integral int sqrt(u (1-u)) du.
+double z_minus_sin_z(double z);
+}  // namespace detail
+
+}  // namespace roughcool

@@ -1,0 +1,136 @@
+#include "roughcool/theory/hcs_rates.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool {
+
+namespace detail {
+
+double z_minus_sin_z(double z) {
+  // z - sin z = z^3/3! - z^5/5! + ... ; the series converges fast for z <= 1 where the direct form cancels.
+  if (std::abs(z) > 1.0) return z - std::sin(z);
+  const double z2 = z * z;
+  double term = z * z2 / 6.0, sum = term;
+  for (int k = 2; k < 30; ++k) {
+    term *= -z2 / ((2.0 * k) * (2.0 * k + 1.0));
+    sum += term;
+    if (std::abs(term) <= 1e-18 * std::abs(sum)) break;
+  }
+  return sum;
+}
+
+}  // namespace detail
+
+namespace {
+
+// One clamp edge of eta(u) = c cot(phi), at tan(phi_edge) = w (w = c / eta_edge). With
+// z = 4 arctan(1/w), the sliding integral from the edge to u = 1 is
+//   J(w) = int_{u(w)}^1 sqrt(u (1-u)) du = (z - sin z) / 16,
+// and what enters the moments is w J(w), u(w) = w^2/(1+w^2) and s(w) = 1 - u(w) = 1/(1+w^2).
+struct Edge {
+  double u = 0, s = 1, wJ = 0;
+};
+
+// The edge from 1/w^2 (finite for mu = inf, where w itself is inf) - avoids inf/inf and overflow of w^2.
+Edge edge_from_inv_w2(double inv_w2) {
+  Edge e;
+  if (inv_w2 == 0.0) {  // w = inf: sticking everywhere, no sliding range
+    e.u = 1.0;
+    e.s = 0.0;
+    e.wJ = 0.0;
+    return e;
+  }
+  if (std::isinf(inv_w2)) {  // w = 0: sliding everywhere (wJ -> 0 like w pi/8)
+    e.u = 0.0;
+    e.s = 1.0;
+    e.wJ = 0.0;
+    return e;
+  }
+  const double inv_w = std::sqrt(inv_w2);
+  e.u = 1.0 / (1.0 + inv_w2);
+  e.s = inv_w2 / (1.0 + inv_w2);
+  const double z = 4.0 * std::atan(inv_w);
+  e.wJ = detail::z_minus_sin_z(z) / (16.0 * inv_w);
+  return e;
+}
+
+void check_alpha(double alpha) {
+  if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
+}
+
+}  // namespace
+
+ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha) {
+  check_alpha(alpha);
+  const double e0 = eta0(m), emin = eta_min(m), one_a = 1.0 + alpha;
+  // eta(u) = clamp(c cot(phi), eta_min, eta0), c = (1+eps) mu / (2 sqrt(1+alpha)): sticking for u < u0,
+  // sliding between, floor for u > u1. 1/w0^2 = (eta0/c)^2 = cot^2(gamma0) (1+alpha).
+  const double cot0 = abs_cot_gamma0(m);
+  Edge stick = edge_from_inv_w2(cot0 * cot0 * one_a);
+  Edge floor;  // default: no floor (u1 = 1, s1 = 0)
+  floor.u = 1.0;
+  floor.s = 0.0;
+  if (emin > 0.0) {
+    const double cot_min = std::isinf(m.mu) ? 0.0 : 2.0 * emin / ((1.0 + m.eps) * m.mu);
+    floor = edge_from_inv_w2(cot_min * cot_min * one_a);
+  }
+  // A = eta0 (u0^2/2 + w0 J0) + eta_min ((1 - u1^2)/2 - w1 J1)
+  // B = (eta0^2 u0 + eta_min^2 s1) / 2
+  const double A = e0 * (0.5 * stick.u * stick.u + stick.wJ) +
+                   (emin > 0.0 ? emin * (0.5 * floor.s * (1.0 + floor.u) - floor.wJ) : 0.0);
+  // (1+alpha) u0 = (1+alpha) / (1 + 1/w0^2): no overflow for alpha up to 1e300
+  const double one_a_u0 = one_a * stick.u;
+  const double one_a_B = 0.5 * (e0 * e0 * one_a_u0 + emin * emin * one_a * floor.s);
+  ReducedRateTerms t;
+  t.trans.normal = -0.25 * (1.0 - m.eps * m.eps);
+  t.trans.production = 2.0 * one_a_B;
+  t.trans.friction = -2.0 * A;
+  t.rot.normal = 0.0;
+  t.rot.production = 2.0 * one_a_B / m.q;
+  t.rot.friction = -2.0 * alpha * A;
+  return t;
+}
+
+ReducedRates hcs_reduced_rates(const Material& m, double alpha) {
+  const auto t = hcs_reduced_rate_terms(m, alpha);
+  return {t.trans.normal + t.trans.production + t.trans.friction, t.rot.production + t.rot.friction};
+}
+
+HcsRates hcs_rates(const Material& m, double T, double R) {
+  if (!(T > 0.0) || std::isinf(T)) throw InvalidParameter("T", "(0, inf)", T);
+  if (!(R >= 0.0) || std::isinf(R)) throw InvalidParameter("R", "[0, inf)", R);
+  HcsRates r;
+  r.reduced = hcs_reduced_rates(m, R / (m.q * T));
+  const double sqrtT = std::sqrt(T);
+  r.dT_dtau = T * sqrtT * r.reduced.trans;
+  r.dR_dtau = T * sqrtT * r.reduced.rot;
+  r.dlnT_dtau = sqrtT * r.reduced.trans;
+  // T^{3/2} a_R / R = T^{1/2} a_R / (q alpha), computed without forming T^{3/2}
+  r.dlnR_dtau = R > 0.0 ? sqrtT * r.reduced.rot / (R / T)
+                        : (r.reduced.rot > 0 ? infinity : (r.reduced.rot < 0 ? -infinity : 0.0));
+  return r;
+}
+
+namespace detail {
+
+ReducedRates printed_eq18(const Material& m, double alpha) {
+  // gamma0 in [pi/2, pi] from Eq. (6); cot(gamma0) < 0.
+  const double cot0 = -abs_cot_gamma0(m);
+  const double gamma0 = std::numbers::pi / 2 + std::atan(-cot0);
+  const double s0 = std::sin(gamma0), c0 = std::cos(gamma0);
+  const double ec = eta0(m) * s0;
+  const double d = 1.0 + alpha * c0 * c0;
+  const double sq = std::sqrt(1.0 + alpha);
+  const double bracket = s0 / d + std::atan(sq * cot0) / (sq * c0);
+  ReducedRates r;
+  r.trans = -((1.0 - m.eps * m.eps) / 4.0 - ec * ec * (1.0 + alpha) / d + ec / 2.0 * bracket);
+  r.rot = ec / (2.0 * m.q) * (2.0 * ec * (1.0 + alpha) / d - m.q * alpha * bracket);
+  return r;
+}
+
+}  // namespace detail
+
+}  // namespace roughcool
