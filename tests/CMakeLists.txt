@@ -16,3 +16,17 @@ function(roughcool_add_test name)
 endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
+
+# Packaging: find_package(roughcool) from an installed tree.
+add_test(NAME package_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: a_T = .* ok")
+
+# CLI checks: roughcool_cli_test(NAME CODE PATTERN ARGS...) runs `roughcool ARGS...` and expects exit CODE and
+# output matching PATTERN (for CODE 2: exactly one line on stderr, nothing on stdout).
+function(roughcool_cli_test name code pattern)
+  add_test(NAME cli_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${pattern} -- $<TARGET_FILE:roughcool> ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
+endfunction()
