@@ -4,6 +4,7 @@ add_library(roughcool_theory
   src/error.cpp
   src/material.cpp
   src/collision.cpp
+  src/integrators.cpp
 )
 add_library(roughcool::theory ALIAS roughcool_theory)
 set_target_properties(roughcool_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME roughcool_theory)

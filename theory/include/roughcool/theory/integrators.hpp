@@ -1,0 +1,77 @@
+#pragma once
+// Generic initial-value ODE integration: SUNDIALS CVODE (BDF, Adams), GSL odeiv2 (rk8pd, msbdf) and a hand-written
+// fixed-step classical RK4 baseline behind one call. Used for the homogeneous-cooling equations; see docs/integrators.md.
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace roughcool {
+
+enum class OdeMethod {
+  cvode_bdf,    ///< SUNDIALS CVODE, variable-order BDF (1..5), Newton + dense LU; user Jacobian if given
+  cvode_adams,  ///< SUNDIALS CVODE, variable-order Adams-Moulton (1..12), Newton + dense LU (see integrators.cpp)
+  gsl_rk8pd,    ///< GSL odeiv2 explicit Runge-Kutta Prince-Dormand 8(9), adaptive
+  gsl_msbdf,    ///< GSL odeiv2 multistep BDF (1..5); user Jacobian or forward finite differences
+  rk4,          ///< classical 4-stage Runge-Kutta with a fixed step (OdeOptions::fixed_step), written here
+};
+
+/// "cvode-bdf", "cvode-adams", "gsl-rk8pd", "gsl-msbdf", "rk4".
+std::string_view to_string(OdeMethod m);
+/// Inverse of to_string; for the CLI edge only (libraries take the enum).
+std::optional<OdeMethod> parse_ode_method(std::string_view name);
+
+inline constexpr std::array<OdeMethod, 5> all_ode_methods{OdeMethod::cvode_bdf, OdeMethod::cvode_adams,
+                                                          OdeMethod::gsl_rk8pd, OdeMethod::gsl_msbdf, OdeMethod::rk4};
+
+struct OdeOptions {
+  OdeMethod method = OdeMethod::cvode_bdf;
+  double rtol = 1e-10;       ///< relative tolerance (adaptive methods), (0, 1)
+  double atol = 1e-14;       ///< absolute tolerance (adaptive methods), >= 0; 0 = pure relative error control
+  long max_steps = 10'000'000;  ///< total step budget over the whole call, >= 1
+  double fixed_step = 1e-2;  ///< rk4 step in the independent variable; shortened so every output time is hit exactly
+  double initial_step = 0;   ///< first step of adaptive methods; 0 = method's choice, else > 0
+};
+
+/// Work counters of one integrate() call. steps = accepted steps; failed_steps = rejected steps
+/// (error-test and convergence failures for CVODE, rejected trial steps for GSL; 0 for rk4).
+struct OdeStats {
+  long steps = 0, rhs_evals = 0, jac_evals = 0, failed_steps = 0;
+};
+
+using OdeRhs = std::function<void(double t, std::span<const double> y, std::span<double> dydt)>;
+/// Fills df_i/dy_j at index i * dim + j (row major).
+using OdeJacobian = std::function<void(double t, std::span<const double> y, std::span<double> dfdy_row_major)>;
+
+struct OdeProblem {
+  std::size_t dim = 0;
+  OdeRhs rhs;
+  OdeJacobian jacobian = {};  ///< empty = finite differences (CVODE, gsl-msbdf) or not needed (explicit methods)
+};
+
+using OdeObserver = std::function<void(double t, std::span<const double> y)>;
+
+/// Integrates from (t0, y0); calls observer(t, y) at each t in t_out (strictly increasing, t_out[0] >= t0) in order,
+/// with t equal to t_out[i] bit for bit. Throws InvalidParameter for bad options/times, SolverFailure (with the
+/// solver's own message) when a method fails, including when the rhs keeps producing NaN/inf.
+/// Not re-entrant from inside rhs/jacobian/observer of the same thread with the same method and dim (the solver
+/// workspace of a method is cached per thread and dimension to keep the per-call cost low).
+OdeStats integrate(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
+                   const OdeOptions& o, const OdeObserver& observer);
+
+/// Throws InvalidParameter naming the first option outside its range.
+void validate(const OdeOptions& o);
+
+namespace detail {
+/// GSL rk8pd with exactly `n_steps` equal steps from t0 to t1 (no error control). Exposed for the order test only.
+std::vector<double> gsl_rk8pd_fixed_steps(const OdeProblem& p, double t0, std::span<const double> y0, double t1,
+                                          long n_steps);
+/// Per-thread cache of solver workspaces (SUNContext, CVODE memory, GSL driver), on by default. Off = create and
+/// free them in every call; exists so the benchmark can measure what the cache saves.
+void set_workspace_caching(bool on);
+}  // namespace detail
+
+}  // namespace roughcool
