@@ -2,6 +2,8 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  cmd_cool.cpp
+  cmd_fig7.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,0 +1,8 @@
+# Benchmarks: not part of the test suite. Results and commands are recorded in docs/benchmarks.md.
+function(roughcool_add_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_features(${name} PRIVATE cxx_std_20)
+endfunction()
+
+roughcool_add_bench(bench_cooling roughcool::theory)

@@ -17,6 +17,7 @@ endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
+roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
 
 # Packaging: find_package(roughcool) from an installed tree.
 add_test(NAME package_consumer
@@ -31,3 +32,24 @@ function(roughcool_cli_test name code pattern)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${pattern} -- $<TARGET_FILE:roughcool> ${ARGN})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
+
+# roughcool cool / fig7: bad input is one line and exit code 2; good input writes the table.
+roughcool_cli_test(cool_default 0 "^tau,T,R,R_over_T" cool --points 3)
+roughcool_cli_test(cool_records_metadata 0 "# method: gsl-rk8pd" cool --points 3)
+roughcool_cli_test(cool_json 0 "\"columns\":\\[\"tau\",\"T\",\"R\",\"R_over_T\"\\]" cool --points 3 --json)
+roughcool_cli_test(cool_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" cool --eps 1.5)
+roughcool_cli_test(cool_beta0_range 2 "beta0 = -1 is out of range" cool --beta0 -1)
+roughcool_cli_test(cool_mu_negative 2 "mu = -0.1 is out of range" cool --mu -0.1)
+roughcool_cli_test(cool_mu_nan 2 "mu = nan is out of range" cool --mu nan)
+roughcool_cli_test(cool_q_range 2 "q = 0.9 is out of range: allowed \\(0, 2/3\\]" cool --q 0.9)
+roughcool_cli_test(cool_beta_min_range 2 "beta_min = 0.7 is out of range: allowed \\[-1, beta0\\]" cool --beta-min 0.7)
+roughcool_cli_test(cool_T0_range 2 "T0 = 0 is out of range" cool --T0 0)
+roughcool_cli_test(cool_R0_range 2 "R0 = -1 is out of range" cool --R0 -1)
+roughcool_cli_test(cool_tau_not_increasing 2 "tau = 1 is out of range: allowed strictly increasing" cool --tau 1,2,1)
+roughcool_cli_test(cool_unparsable 2 "eps" cool --eps abc)
+roughcool_cli_test(cool_unknown_method 2 "method = euler is out of range" cool --method euler)
+roughcool_cli_test(cool_unknown_model 2 "model = exact is out of range" cool --model exact)
+roughcool_cli_test(cool_unwritable_output 2 "cannot write output file" cool --points 3 -o /nonexistent-dir/x.csv)
+roughcool_cli_test(cool_mu_inf 0 "# mu: inf" cool --mu inf --points 3)
+roughcool_cli_test(fig7_runs 0 "^mu,tau,T,R" fig7 --points 3 --mu-list 0.1,inf)
+roughcool_cli_test(fig7_empty_range 2 "tau-min" fig7 --tau-min 10 --tau-max 1)

@@ -63,41 +63,49 @@ void check_alpha(double alpha) {
 
 }  // namespace
 
-ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha) {
+ReducedRateFunction::ReducedRateFunction(const Material& m)
+    : m_(m), e0_(eta0(m)), emin_(eta_min(m)), normal_(-0.25 * (1.0 - m.eps * m.eps)) {
+  validate(m);
+  const double cot0 = abs_cot_gamma0(m);
+  cot0_sq_ = cot0 * cot0;
+  const double cot_min = std::isinf(m.mu) ? 0.0 : 2.0 * emin_ / ((1.0 + m.eps) * m.mu);
+  cotmin_sq_ = cot_min * cot_min;
+}
+
+ReducedRateTerms ReducedRateFunction::terms(double alpha) const {
   check_alpha(alpha);
-  const double e0 = eta0(m), emin = eta_min(m), one_a = 1.0 + alpha;
+  const double one_a = 1.0 + alpha;
   // eta(u) = clamp(c cot(phi), eta_min, eta0), c = (1+eps) mu / (2 sqrt(1+alpha)): sticking for u < u0,
   // sliding between, floor for u > u1. 1/w0^2 = (eta0/c)^2 = cot^2(gamma0) (1+alpha).
-  const double cot0 = abs_cot_gamma0(m);
-  Edge stick = edge_from_inv_w2(cot0 * cot0 * one_a);
+  const Edge stick = edge_from_inv_w2(cot0_sq_ * one_a);
   Edge floor;  // default: no floor (u1 = 1, s1 = 0)
   floor.u = 1.0;
   floor.s = 0.0;
-  if (emin > 0.0) {
-    const double cot_min = std::isinf(m.mu) ? 0.0 : 2.0 * emin / ((1.0 + m.eps) * m.mu);
-    floor = edge_from_inv_w2(cot_min * cot_min * one_a);
-  }
+  if (emin_ > 0.0) floor = edge_from_inv_w2(cotmin_sq_ * one_a);
   // A = eta0 (u0^2/2 + w0 J0) + eta_min ((1 - u1^2)/2 - w1 J1)
   // B = (eta0^2 u0 + eta_min^2 s1) / 2
-  const double A = e0 * (0.5 * stick.u * stick.u + stick.wJ) +
-                   (emin > 0.0 ? emin * (0.5 * floor.s * (1.0 + floor.u) - floor.wJ) : 0.0);
+  const double A = e0_ * (0.5 * stick.u * stick.u + stick.wJ) +
+                   (emin_ > 0.0 ? emin_ * (0.5 * floor.s * (1.0 + floor.u) - floor.wJ) : 0.0);
   // (1+alpha) u0 = (1+alpha) / (1 + 1/w0^2): no overflow for alpha up to 1e300
-  const double one_a_u0 = one_a * stick.u;
-  const double one_a_B = 0.5 * (e0 * e0 * one_a_u0 + emin * emin * one_a * floor.s);
+  const double one_a_B = 0.5 * (e0_ * e0_ * one_a * stick.u + emin_ * emin_ * one_a * floor.s);
   ReducedRateTerms t;
-  t.trans.normal = -0.25 * (1.0 - m.eps * m.eps);
+  t.trans.normal = normal_;
   t.trans.production = 2.0 * one_a_B;
   t.trans.friction = -2.0 * A;
   t.rot.normal = 0.0;
-  t.rot.production = 2.0 * one_a_B / m.q;
+  t.rot.production = 2.0 * one_a_B / m_.q;
   t.rot.friction = -2.0 * alpha * A;
   return t;
 }
 
-ReducedRates hcs_reduced_rates(const Material& m, double alpha) {
-  const auto t = hcs_reduced_rate_terms(m, alpha);
+ReducedRates ReducedRateFunction::operator()(double alpha) const {
+  const auto t = terms(alpha);
   return {t.trans.normal + t.trans.production + t.trans.friction, t.rot.production + t.rot.friction};
 }
+
+ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha) { return ReducedRateFunction(m).terms(alpha); }
+
+ReducedRates hcs_reduced_rates(const Material& m, double alpha) { return ReducedRateFunction(m)(alpha); }
 
 HcsRates hcs_rates(const Material& m, double T, double R) {
   if (!(T > 0.0) || std::isinf(T)) throw InvalidParameter("T", "(0, inf)", T);

@@ -48,6 +48,19 @@ struct ReducedRateTerms {
 };
 ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha);
 
+/// The closed form with everything that depends on the material alone computed once: what integrators call.
+class ReducedRateFunction {
+ public:
+  explicit ReducedRateFunction(const Material& m);
+  ReducedRates operator()(double alpha) const;
+  ReducedRateTerms terms(double alpha) const;
+  const Material& material() const noexcept { return m_; }
+
+ private:
+  Material m_;
+  double e0_, emin_, cot0_sq_, cotmin_sq_, normal_;
+};
+
 /// Rates at (T, R) from the closed form. T > 0, R >= 0.
 HcsRates hcs_rates(const Material& m, double T, double R);
 

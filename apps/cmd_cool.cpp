@@ -1,0 +1,123 @@
+// roughcool cool: T(tau) and R(tau) of the homogeneous cooling state, Eq. (18) (or a cheaper model).
+#include <fmt/format.h>
+
+#include <chrono>
+#include <iostream>
+#include <map>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/theory/cooling.hpp"
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+namespace {
+
+struct CoolArgs {
+  MaterialOptions material;
+  OutputOptions output;
+  double T0 = 1.0, R0 = 0.0;
+  std::vector<double> tau;
+  double tau_min = 1e-3, tau_max = 1e6;
+  int points = 61;
+  CoolingOptions cooling;
+  std::string method_name = "gsl-rk8pd";
+  std::string model_name = "full";
+};
+
+CoolingModel parse_model(const std::string& name) {
+  static const std::map<std::string, CoolingModel> models{{"full", CoolingModel::full},
+                                                          {"small-mu", CoolingModel::small_mu},
+                                                          {"smooth", CoolingModel::smooth},
+                                                          {"auto", CoolingModel::automatic}};
+  const auto it = models.find(name);
+  if (it == models.end()) throw InvalidParameter("model", "full, small-mu, smooth or auto", name);
+  return it->second;
+}
+
+void run_cool(const CoolArgs& a) {
+  const Material m = a.material.get();
+  require_range("T0", a.T0, 1e-300, 1e300, "(0, inf)");
+  if (!(a.T0 > 0)) throw InvalidParameter("T0", "(0, inf)", a.T0);
+  require_range("R0", a.R0, 0.0, 1e300, "[0, inf)");
+  CoolingOptions o = a.cooling;
+  o.model = parse_model(a.model_name);
+  const auto method = parse_ode_method(a.method_name);
+  if (!method) throw InvalidParameter("method", "cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf or rk4", a.method_name);
+  o.method = *method;
+  require_range("rtol", o.rtol, 1e-15, 0.5, "[1e-15, 0.5]");
+  if (!(o.rk4_step > 0) || !std::isfinite(o.rk4_step)) throw InvalidParameter("rk4-step", "(0, inf)", o.rk4_step);
+  std::vector<double> taus = a.tau;
+  if (taus.empty()) {
+    require_range("tau-max", a.tau_max, 0.0, 1e300, "(0, inf)");
+    if (!(a.tau_max > 0)) throw InvalidParameter("tau-max", "(0, inf)", a.tau_max);
+    if (a.points < 2) throw InvalidParameter("points", "an integer >= 2", a.points);
+    require_range("tau-min", a.tau_min, 0.0, a.tau_max, "(0, tau-max)");
+    if (!(a.tau_min > 0 && a.tau_min < a.tau_max)) throw InvalidParameter("tau-min", "(0, tau-max)", a.tau_min);
+    taus = log_spaced(a.tau_min, a.tau_max, a.points);
+  } else {
+    require_increasing("tau", taus);
+    if (taus.front() < 0) throw InvalidParameter("tau", "values >= 0", taus.front());
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const CoolingResult r = cool(m, a.T0, a.R0, taus, o);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  Metadata meta = Metadata::for_command("cool");
+  meta.material(m)
+      .set("T0", a.T0)
+      .set("R0", a.R0)
+      .set("model_requested", a.model_name)
+      .set("model", std::string(to_string(r.model)))
+      .set("model_error_bound", json_number(r.model_error_bound))
+      .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(to_string(o.method)))
+      .set("rtol", o.rtol)
+      .set("variables", "s = ln(1 + sqrt(T0) tau), X = ln T, Y = ln(R/T)")
+      .set("steps", r.stats.steps)
+      .set("rhs_evals", r.stats.rhs_evals);
+  if (o.method == OdeMethod::rk4) meta.set("rk4_step", o.rk4_step);
+  Table t;
+  t.columns = {"tau", "T", "R", "R_over_T"};
+  for (const auto& p : r.points) t.rows.push_back({p.tau, p.T, p.R, p.R / p.T});
+  write_table(meta, t, a.output.effective() == Format::json, a.output.out_file);
+  if (!a.output.out_file.empty()) {
+    const auto& last = r.points.back();
+    std::cerr << fmt::format(
+        "roughcool cool: eps={} mu={} beta0={} | model {} ({}), {} steps, {:.3g} ms\n"
+        "  tau = {:.4g}: T = {:.6e}, R = {:.6e}, R/T = {:.6g}\n  wrote {} rows to {}\n",
+        m.eps, m.mu, m.beta0, to_string(r.model),
+        r.model == CoolingModel::smooth ? "exact" : to_string(o.method), r.stats.steps, seconds * 1e3, last.tau,
+        last.T, last.R, last.R / last.T, t.rows.size(), a.output.out_file);
+  }
+}
+
+const RegisterCommand reg{"cool", [](CLI::App& parent) {
+  auto args = std::make_shared<CoolArgs>();
+  auto* c = parent.add_subcommand(
+      "cool",
+      "Cooling curves T(tau), R(tau) of the homogeneous cooling state (Eq. 18): T = T_tr/T_tr(0), "
+      "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Defaults: the paper's Fig. 2 (eps = 0.9, mu = 0.5, beta0 = 0.5).");
+  args->material.add_to(*c);
+  c->add_option("--T0", args->T0, "initial translational temperature T(0) (units of T_tr(0)), > 0")->capture_default_str();
+  c->add_option("--R0", args->R0, "initial rotational temperature R(0) = T_rot(0)/T_tr(0), >= 0")->capture_default_str();
+  c->add_option("--tau", args->tau, "output times, comma separated, strictly increasing, >= 0")->delimiter(',');
+  c->add_option("--tau-max", args->tau_max, "last output time when --tau is not given")->capture_default_str();
+  c->add_option("--tau-min", args->tau_min, "first output time of the log-spaced grid")->capture_default_str();
+  c->add_option("--points", args->points, "number of log-spaced output times")->capture_default_str();
+  c->add_option("--method", args->method_name, "integrator: cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf, rk4")
+      ->capture_default_str();
+  c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R")->capture_default_str();
+  c->add_option("--rk4-step", args->cooling.rk4_step, "rk4 only: fixed step in s = ln(1 + sqrt(T0) tau)")
+      ->capture_default_str();
+  c->add_option("--model", args->model_name,
+                "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "
+                "a-priori error bound meets --rtol)")
+      ->capture_default_str();
+  args->output.add_to(*c);
+  c->callback([args] { run_cool(*args); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app

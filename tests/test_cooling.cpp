@@ -1,0 +1,205 @@
+// Cooling curves: every reference is independent of the integrator under test - Haff's exact law, the closed form
+// of Eq. (24), the late-time law of Eq. (22), another method at much tighter tolerance, and scale invariance.
+#include "roughcool/theory/cooling.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "roughcool/theory/error.hpp"
+
+using namespace roughcool;
+
+namespace {
+
+double max_rel_error(const CoolingResult& a, const CoolingResult& ref, bool include_R = true) {
+  double e = 0;
+  REQUIRE(a.points.size() == ref.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    e = std::max(e, std::abs(a.points[i].T / ref.points[i].T - 1));
+    if (include_R && ref.points[i].R > 0) e = std::max(e, std::abs(a.points[i].R / ref.points[i].R - 1));
+  }
+  return e;
+}
+
+CoolingOptions opts(OdeMethod m, double rtol, CoolingModel model = CoolingModel::full) {
+  CoolingOptions o;
+  o.method = m;
+  o.rtol = rtol;
+  o.model = model;
+  o.rk4_step = 1e-3;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("cooling: smooth spheres follow Haff's law to 1e-10 out to tau = 1e8, with every method") {
+  // mu = 0: no tangential impulse, so T obeys dT/dtau = -(1-eps^2)/4 T^{3/2} exactly and R stays R0.
+  const Material smooth{0.9, 0.0, 0.5, -1.0, 0.4};
+  const auto taus = log_spaced(1e-3, 1e8, 45);
+  for (OdeMethod method : all_ode_methods) {
+    for (double R0 : {0.0, 0.7}) {
+      INFO(to_string(method) << " R0 = " << R0);
+      const auto r = cool(smooth, 1.0, R0, taus, opts(method, 1e-11));
+      double err = 0, errR = 0;
+      for (const auto& p : r.points) {
+        err = std::max(err, std::abs(p.T / haff_temperature(0.9, 1.0, p.tau) - 1));
+        errR = std::max(errR, R0 > 0 ? std::abs(p.R / R0 - 1) : std::abs(p.R));
+      }
+      CHECK(err <= 1e-10);
+      CHECK(errR <= 1e-10);
+    }
+  }
+}
+
+TEST_CASE("cooling: at mu = inf the ratio R/T converges to Eq. (24)") {
+  // Huthmann & Zippelius, PRE 56, R6275 (1997); paper Eq. (24): k = X + sqrt(X^2 + 1).
+  for (const Material m : {Material{0.9, infinity, 0.5, -1, 0.4}, Material{0.5, infinity, -0.3, -1, 0.4},
+                           Material{0.99, infinity, 0.9, -1, 0.25}}) {
+    const double e0 = eta0(m), q = m.q;
+    const double X = q / (2 * e0 * e0) *
+                     ((1 - m.eps * m.eps) / 4 + e0 * e0 * (1 - q * q) / (q * q) - e0 * (1 - q) / q);
+    const double k_expected = X + std::sqrt(X * X + 1);
+    const std::vector<double> taus{1e8, 1e10, 1e12};
+    const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 1e-11));
+    CHECK(r.points.back().R / r.points.back().T == Approx(k_expected).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("cooling: rk4 shows order 4 on the full equations") {
+  // Error against a tight cvode-bdf reference; halving the step divides it by 2^4 = 16.
+  const Material m{0.9, 0.5, 0.5, -1, 0.4};
+  const std::vector<double> taus{1.0, 10.0, 1e3, 1e5};
+  const auto ref = cool(m, 1.0, 0.3, taus, opts(OdeMethod::cvode_bdf, 1e-14));
+  std::vector<double> errors;
+  for (double h : {0.2, 0.1, 0.05}) {
+    auto o = opts(OdeMethod::rk4, 1e-6);
+    o.rk4_step = h;
+    errors.push_back(max_rel_error(cool(m, 1.0, 0.3, taus, o), ref));
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double order = std::log2(errors[i - 1] / errors[i]);
+    INFO("errors " << errors[i - 1] << " -> " << errors[i]);
+    CHECK(order == Approx(4.0).margin(0.25));
+  }
+}
+
+TEST_CASE("cooling: every adaptive method meets its tolerance against another method at 1e-14") {
+  // Fig. 2 (rough phase), Fig. 3 (smooth phase: R/T grows like tau^2) and an intermediate-phase start with spin.
+  struct Scene {
+    Material m;
+    double R0;
+  };
+  const std::vector<Scene> scenes{{{0.9, 0.5, 0.5, -1, 0.4}, 0.0},
+                                  {{0.3, 0.2, 0.5, -1, 0.4}, 0.0},
+                                  {{0.87, 0.25, 0.43, -1, 0.4}, 2.0},
+                                  {{0.3, 0.2, 0.5, -0.9, 0.4}, 0.0}};
+  const auto taus = log_spaced(1e-2, 1e8, 31);
+  for (const auto& sc : scenes) {
+    const auto ref_bdf = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::cvode_bdf, 1e-14));
+    const auto ref_rk8 = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::gsl_rk8pd, 1e-14));
+    // the two references agree with each other far below the tolerances tested
+    const double ref_diff = max_rel_error(ref_bdf, ref_rk8);
+    INFO("references differ by " << ref_diff);
+    CHECK(ref_diff <= 1e-11);
+    for (OdeMethod method :
+         {OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_rk8pd, OdeMethod::gsl_msbdf}) {
+      const auto& ref = method == OdeMethod::gsl_rk8pd ? ref_bdf : ref_rk8;
+      for (double rtol : {1e-6, 1e-8, 1e-10}) {
+        INFO(to_string(method) << " rtol " << rtol << " eps " << sc.m.eps);
+        CHECK(max_rel_error(cool(sc.m, 1.0, sc.R0, taus, opts(method, rtol)), ref) <= rtol);
+      }
+    }
+  }
+}
+
+TEST_CASE("cooling: at small mu R approaches its plateau like 1/tau with the coefficient of Eq. (22)") {
+  // Eq. (22): sqrt(R) = c + C / tau, C = 4 (1+beta0) pi delta sqrt(q) / ((1-eps^2)^2 (1+q)), leading order in delta.
+  const Material m{0.3, 1e-3, 0.5, -1, 0.4};
+  const double cot0 = abs_cot_gamma0(m), delta = std::atan(1 / cot0);
+  const double C22 = 4 * (1 + m.beta0) * std::numbers::pi * delta * std::sqrt(m.q) /
+                     (std::pow(1 - m.eps * m.eps, 2) * (1 + m.q));
+  const double tau = 1e7;
+  const std::vector<double> taus{tau, 2 * tau, 4 * tau};
+  const auto r = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-13));
+  const double f1 = std::sqrt(r.points[0].R), f2 = std::sqrt(r.points[1].R), f4 = std::sqrt(r.points[2].R);
+  // for c + C/tau the successive differences halve
+  CHECK((f1 - f2) / (f2 - f4) == Approx(2.0).epsilon(1e-4));
+  const double C = (f1 - f2) * 2 * tau;  // c + C/tau - c - C/(2 tau) = C/(2 tau)
+  // the full equations differ from Eq. (21) at relative order delta (~1e-3 here)
+  CHECK(C == Approx(C22).epsilon(5 * delta));
+}
+
+TEST_CASE("cooling: T0 scaling - hard spheres have no intrinsic energy scale") {
+  // T(tau; T0, R0) = T0 T(sqrt(T0) tau; 1, R0/T0): an independent route to the same curve.
+  const Material m{0.8, 0.3, 0.2, -1, 0.4};
+  const double T0 = 37.0;
+  const std::vector<double> taus{0.01, 1.0, 100.0, 1e4};
+  std::vector<double> scaled;
+  for (double t : taus) scaled.push_back(std::sqrt(T0) * t);
+  const auto a = cool(m, T0, 3.0 * T0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+  const auto b = cool(m, 1.0, 3.0, scaled, opts(OdeMethod::cvode_bdf, 1e-12));
+  for (std::size_t i = 0; i < taus.size(); ++i) {
+    CHECK(a.points[i].T / T0 == Approx(b.points[i].T).epsilon(1e-10));
+    CHECK(a.points[i].R / T0 == Approx(b.points[i].R).epsilon(1e-10));
+  }
+}
+
+TEST_CASE("cooling: R0 = 0 exactly starts the rotation at the rate of Eq. (18)") {
+  // for tiny tau, R = a_R(0) tau (T0 = 1); compare with the integrated curve at tau where the series is not used
+  const Material m{0.9, 0.5, 0.5, -1, 0.4};
+  const std::vector<double> taus{0.0, 1e-9, 1e-5};
+  const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+  CHECK(r.points[0].R == 0.0);
+  // d^2R/dtau^2 is O(1), so R(1e-5)/1e-5 differs from R'(0) by O(1e-5)
+  const double slope = r.points[2].R / 1e-5;
+  const double slope_tiny = r.points[1].R / 1e-9;
+  CHECK(slope == Approx(slope_tiny).epsilon(1e-4));
+  CHECK(slope_tiny > 0);
+}
+
+TEST_CASE("cooling: auto picks the cheapest model whose error bound meets the tolerance") {
+  const std::vector<double> taus{1.0, 1e3, 1e6};
+  SECTION("exactly smooth spheres are solved in closed form") {
+    const auto r = cool({0.9, 0.0, 0.5, -1, 0.4}, 1.0, 0.5, taus, opts(OdeMethod::cvode_bdf, 1e-10, CoolingModel::automatic));
+    CHECK(r.model == CoolingModel::smooth);
+    CHECK(r.model_error_bound == 0.0);
+  }
+  SECTION("Fig. 2 needs the full equations") {
+    const auto r = cool({0.9, 0.5, 0.5, -1, 0.4}, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 1e-6, CoolingModel::automatic));
+    CHECK(r.model == CoolingModel::full);
+  }
+  SECTION("tiny mu with spin: the small-mu model, and its bound holds against the full equations") {
+    const Material m{0.3, 1e-9, 0.5, -1, 0.4};
+    const auto r = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-6, CoolingModel::automatic));
+    CHECK(r.model != CoolingModel::full);
+    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+    CHECK(max_rel_error(r, full) <= r.model_error_bound + 1e-11);
+    CHECK(r.model_error_bound <= 1e-6);
+  }
+  SECTION("R0 = 0 with rotation produced: no cheap model applies") {
+    CHECK(std::isinf(model_error_bound(CoolingModel::small_mu, {0.3, 1e-9, 0.5, -1, 0.4}, 1.0, 0.0, 1e6)));
+  }
+  SECTION("the bound of the small-mu model holds where it is loose too") {
+    const Material m{0.3, 0.01, 0.5, -1, 0.4};
+    auto o = opts(OdeMethod::cvode_bdf, 1e-10, CoolingModel::small_mu);
+    const auto r = cool(m, 1.0, 1.0, taus, o);
+    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+    CHECK(max_rel_error(r, full) <= r.model_error_bound);
+  }
+}
+
+TEST_CASE("cooling: bad input is rejected with the parameter's name") {
+  const Material m{0.9, 0.5, 0.5, -1, 0.4};
+  const std::vector<double> ok{1.0, 2.0};
+  CHECK_THROWS_WITH(cool(m, 0.0, 0.0, ok, {}), Catch::Contains("T0"));
+  CHECK_THROWS_WITH(cool(m, 1.0, -1.0, ok, {}), Catch::Contains("R0"));
+  const std::vector<double> bad{1.0, 1.0};
+  CHECK_THROWS_WITH(cool(m, 1.0, 0.0, bad, {}), Catch::Contains("tau"));
+  const std::vector<double> nan{1.0, std::nan("")};
+  CHECK_THROWS_AS(cool(m, 1.0, 0.0, nan, {}), InvalidParameter);
+  CHECK_THROWS_WITH(cool({1.1, 0.5, 0.5, -1, 0.4}, 1.0, 0.0, ok, {}), Catch::Contains("eps"));
+  CoolingOptions o;
+  o.rtol = 0;
+  CHECK_THROWS_WITH(cool(m, 1.0, 0.0, ok, o), Catch::Contains("rtol"));
+}

@@ -1,0 +1,57 @@
+#pragma once
+// Cooling curves T(tau), R(tau) of the homogeneous cooling state: Eq. (18) integrated over many decades,
+// and the cheaper models that are enough for some scenes (exact smooth spheres, the small-mu expansion (20)-(21)).
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "roughcool/theory/integrators.hpp"
+#include "roughcool/theory/material.hpp"
+
+namespace roughcool {
+
+enum class CoolingModel {
+  full,       ///< Eq. (18), closed form of hcs_rates.hpp, integrated numerically
+  small_mu,   ///< Eqs. (20)-(21): Haff's law for T (exact), Eq. (21) for R; leading order in delta = pi - gamma0
+  smooth,     ///< Haff's law for T, R constant: exact when mu = 0 and there is no beta_min floor
+  automatic,  ///< the cheapest of smooth, small_mu, full whose a-priori error bound meets the tolerance
+};
+std::string_view to_string(CoolingModel m);
+
+struct CoolingOptions {
+  CoolingModel model = CoolingModel::full;
+  OdeMethod method = OdeMethod::gsl_rk8pd;  ///< fastest here at every tolerance (docs/bench/cooling.md)
+  double rtol = 1e-10;       ///< requested relative accuracy of T and R
+  double rk4_step = 1e-2;    ///< rk4: fixed step in s = ln(1 + sqrt(T0) tau)
+  long max_steps = 10'000'000;
+};
+
+struct CoolingPoint {
+  double tau = 0, T = 0, R = 0;
+};
+
+struct CoolingResult {
+  std::vector<CoolingPoint> points;
+  CoolingModel model = CoolingModel::full;  ///< the model actually used (resolves automatic)
+  double model_error_bound = 0;  ///< a-priori bound on the relative error of T and R against the full Eq. (18)
+  OdeStats stats;
+  bool rotation_identically_zero = false;  ///< R0 = 0 and the material produces no rotation (mu = 0, no floor)
+};
+
+/// A-priori bound on the relative deviation of a model's T and R from those of Eq. (18) over [0, tau_max],
+/// from the largest relative difference of their rates (see docs/theory.md). 0 for the full model; +inf where the
+/// model does not apply (e.g. small_mu or smooth with R0 = 0 while the material produces rotation).
+double model_error_bound(CoolingModel model, const Material& m, double T0, double R0, double tau_max);
+
+/// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
+/// Variables: s = ln(1 + sqrt(T0) tau), X = ln T, Y = ln(R/T); see docs/theory.md for why.
+CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
+                   const CoolingOptions& o);
+
+/// n points log-spaced from tau_min to tau_max (n >= 2, 0 < tau_min < tau_max).
+std::vector<double> log_spaced(double tau_min, double tau_max, int n);
+
+/// Exact Haff law for smooth spheres: T = T0 / (1 + (1-eps^2) sqrt(T0) tau / 8)^2.
+double haff_temperature(double eps, double T0, double tau);
+
+}  // namespace roughcool

@@ -1,0 +1,309 @@
+#include "roughcool/theory/cooling.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "roughcool/theory/error.hpp"
+#include "roughcool/theory/hcs_rates.hpp"
+
+namespace roughcool {
+
+std::string_view to_string(CoolingModel m) {
+  switch (m) {
+    case CoolingModel::full: return "full";
+    case CoolingModel::small_mu: return "small-mu";
+    case CoolingModel::smooth: return "smooth";
+    case CoolingModel::automatic: return "auto";
+  }
+  return "?";
+}
+
+double haff_temperature(double eps, double T0, double tau) {
+  const double d = 1.0 + (1.0 - eps * eps) * std::sqrt(T0) * tau / 8.0;
+  return T0 / (d * d);
+}
+
+std::vector<double> log_spaced(double tau_min, double tau_max, int n) {
+  if (!(tau_min > 0.0) || !std::isfinite(tau_min)) throw InvalidParameter("tau_min", "(0, tau_max)", tau_min);
+  if (!(tau_max > tau_min) || !std::isfinite(tau_max)) throw InvalidParameter("tau_max", "(tau_min, inf)", tau_max);
+  if (n < 2) throw InvalidParameter("points", "an integer >= 2", n);
+  std::vector<double> t(n);
+  const double a = std::log(tau_min), b = std::log(tau_max);
+  for (int i = 0; i < n; ++i) t[i] = std::exp(a + (b - a) * i / (n - 1));
+  t.front() = tau_min;
+  t.back() = tau_max;  // exact end points
+  return t;
+}
+
+namespace {
+
+// Eq. (21) coefficient: dR/dtau = -K T R / sqrt(T + R/q), K = pi delta (1+beta0) / (8 (1+q)), delta = pi - gamma0.
+double small_mu_K(const Material& m) {
+  const double cot0 = abs_cot_gamma0(m);
+  const double delta = std::atan2(1.0, cot0);  // tan(delta) = 1/|cot gamma0|
+  return std::numbers::pi * delta * (1.0 + m.beta0) / (8.0 * (1.0 + m.q));
+}
+
+bool produces_no_rotation(const Material& m) { return m.mu == 0.0 && m.beta_min == -1.0; }
+
+// Integral of sqrt(T_Haff) over [0, tau_max]: the "number of collision times" that multiplies rate errors.
+double haff_sqrtT_integral(double eps, double T0, double tau_max) {
+  const double c = (1.0 - eps * eps) / 8.0;
+  const double sq = std::sqrt(T0);
+  if (c == 0.0) return sq * tau_max;
+  return std::log1p(c * sq * tau_max) / c;
+}
+
+// log-spaced alpha grid including 0, for sup-bounds over the ratio.
+std::vector<double> alpha_grid(double alpha_lo) {
+  std::vector<double> g;
+  if (alpha_lo <= 0.0) g.push_back(0.0);
+  const double lo = std::max(alpha_lo, 1e-8);
+  for (double a = lo; a < 1e14; a *= 1.25) g.push_back(a);
+  return g;
+}
+
+struct Transform {
+  double sigma;  // sqrt(T0): s = ln(1 + sigma tau)
+  double s_of(double tau) const { return std::log1p(sigma * tau); }
+  double dtau_ds(double s) const { return std::exp(s) / sigma; }
+};
+
+// Internal tolerances. X and Y are logarithms, so an absolute error in them is a relative error in T and R, and the
+// local tolerance is an absolute one. Along the neutral direction of ln T the global error is close to the sum of the
+// local errors, so each method's local tolerance sits a calibrated factor below the requested global accuracy; the
+// factors are set from the measured global errors (tests/test_cooling.cpp checks global error <= rtol for every
+// adaptive method against another method at 1e-14, over tau up to 1e8).
+double local_tolerance_factor(OdeMethod m) {
+  switch (m) {
+    case OdeMethod::cvode_bdf: return 1.0 / 1000.0;
+    case OdeMethod::cvode_adams: return 1.0 / 300.0;
+    case OdeMethod::gsl_msbdf: return 1.0 / 3000.0;
+    case OdeMethod::gsl_rk8pd: return 1.0;
+    case OdeMethod::rk4: return 1.0;  // fixed step: tolerances unused
+  }
+  return 1.0;
+}
+
+OdeOptions ode_options(const CoolingOptions& o) {
+  OdeOptions ode;
+  ode.method = o.method;
+  // floors: below them the solvers report "too much accuracy" for |ln T| ~ 30 (a few ulps)
+  ode.atol = std::max(o.rtol * local_tolerance_factor(o.method), 1e-15);
+  ode.rtol = std::max(ode.atol * 1e-1, 1e-15);
+  ode.fixed_step = o.rk4_step;
+  ode.max_steps = o.max_steps;
+  return ode;
+}
+
+void check_inputs(const Material& m, double T0, double R0, std::span<const double> tau_out, const CoolingOptions& o) {
+  validate(m);
+  if (!(T0 > 0.0) || !std::isfinite(T0)) throw InvalidParameter("T0", "(0, inf)", T0);
+  if (!(R0 >= 0.0) || !std::isfinite(R0)) throw InvalidParameter("R0", "[0, inf)", R0);
+  if (!(o.rtol > 0.0 && o.rtol < 1.0)) throw InvalidParameter("rtol", "(0, 1)", o.rtol);
+  for (std::size_t i = 0; i < tau_out.size(); ++i) {
+    if (!(tau_out[i] >= 0.0) || !std::isfinite(tau_out[i])) throw InvalidParameter("tau", "finite values >= 0", tau_out[i]);
+    if (i > 0 && !(tau_out[i] > tau_out[i - 1])) throw InvalidParameter("tau", "strictly increasing values", tau_out[i]);
+  }
+}
+
+CoolingResult cool_smooth(const Material& m, double T0, double R0, std::span<const double> tau_out) {
+  CoolingResult r;
+  r.model = CoolingModel::smooth;
+  for (double tau : tau_out) r.points.push_back({tau, haff_temperature(m.eps, T0, tau), R0});
+  return r;
+}
+
+CoolingResult cool_small_mu(const Material& m, double T0, double R0, std::span<const double> tau_out,
+                            const CoolingOptions& o) {
+  CoolingResult r;
+  r.model = CoolingModel::small_mu;
+  if (R0 == 0.0) {  // Eq. (21) is linear in R: R = 0 stays 0
+    for (double tau : tau_out) r.points.push_back({tau, haff_temperature(m.eps, T0, tau), 0.0});
+    return r;
+  }
+  // Y = ln R in s = ln(1 + sqrt(T0) tau); T from Eq. (20) exactly.
+  const Transform tr{std::sqrt(T0)};
+  const double K = small_mu_K(m), q = m.q, eps = m.eps;
+  OdeProblem p;
+  p.dim = 1;
+  p.rhs = [&](double s, std::span<const double> y, std::span<double> dy) {
+    const double tau = std::expm1(s) / tr.sigma;
+    const double T = haff_temperature(eps, T0, tau);
+    const double alpha = std::exp(y[0]) / (q * T);
+    dy[0] = -tr.dtau_ds(s) * K * std::sqrt(T) / std::sqrt(1.0 + alpha);
+  };
+  std::vector<double> s_out;
+  for (double tau : tau_out) s_out.push_back(tr.s_of(tau));
+  const std::array<double, 1> y0{std::log(R0)};
+  std::size_t i = 0;
+  r.stats = integrate(p, 0.0, y0, s_out, ode_options(o), [&](double, std::span<const double> y) {
+    const double tau = tau_out[i++];
+    r.points.push_back({tau, haff_temperature(eps, T0, tau), std::exp(y[0])});
+  });
+  return r;
+}
+
+// The full model. Independent variable s = ln(sqrt(T0) tau), state X = ln T, Y = ln(R/T), started at
+// tau_s = 1e-7/sqrt(T0) from a second-order Taylor series (remainder O((sqrt(T0) tau_s)^3) ~ 1e-21, relative).
+// ln tau rather than ln(1 + tau): with R0 = 0, R/T grows like tau from 0, so Y = ln(R/T) behaves like ln tau near
+// the start, which is linear in s = ln tau (and singular in ln(1 + tau), where a fixed-step method fails).
+CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const double> tau_out,
+                        const CoolingOptions& o) {
+  CoolingResult r;
+  r.model = CoolingModel::full;
+  const double sigma = std::sqrt(T0), q = m.q;
+  const double tau_s = 1e-7 / sigma;
+  const OdeOptions ode = ode_options(o);
+  const ReducedRateFunction rates(m);
+  const bool no_rotation = R0 == 0.0 && produces_no_rotation(m);
+  r.rotation_identically_zero = no_rotation;
+
+  // tau-derivatives: dX/dtau = T^{1/2} a_T, dY/dtau = T^{1/2} (a_R / k - a_T), k = R/T = e^Y.
+  auto dtau = [&](double X, double Y, double& dX, double& dY) {
+    const double sqT = std::exp(0.5 * X);
+    if (no_rotation) {
+      dX = sqT * rates(0.0).trans;
+      dY = 0.0;
+      return;
+    }
+    const double k = std::exp(Y);
+    const auto a = rates(k / q);
+    dX = sqT * a.trans;
+    dY = sqT * (a.rot / k - a.trans);
+  };
+
+  // Taylor start. z(tau) = z0 + tau f(z0) + tau^2/2 (J f)(z0), with J f from a directional difference.
+  auto start = [&](double tau, double& X, double& Y) {
+    const double X0 = std::log(T0);
+    if (R0 > 0.0 || no_rotation) {
+      const double Y0 = no_rotation ? 0.0 : std::log(R0 / T0);
+      double fX, fY, gX, gY;
+      dtau(X0, Y0, fX, fY);
+      const double h = 1e-6 / std::max({1.0, std::abs(fX), std::abs(fY)});
+      dtau(X0 + h * fX, Y0 + h * fY, gX, gY);
+      X = X0 + tau * fX + 0.5 * tau * tau * (gX - fX) / h;
+      Y = Y0 + tau * fY + 0.5 * tau * tau * (gY - fY) / h;
+      return;
+    }
+    // R0 = 0 with rotation produced: Y = ln k is singular, expand k = R/T instead:
+    //   F(k) = a_R - k a_T, G(k) = a_T at alpha = k/q; k' = sqrt(T0) F0, k'' = T0 F0 (G0/2 + F'(0)),
+    //   X' = sqrt(T0) G0, X'' = T0 (G0^2/2 + G'(0) F0).
+    const double hk = 1e-7;
+    const auto a0 = rates(0.0), ah = rates(hk / q);
+    const double F0 = a0.rot, G0 = a0.trans;
+    const double dF = ((ah.rot - hk * ah.trans) - F0) / hk, dG = (ah.trans - G0) / hk;
+    const double k1 = sigma * F0, k2 = T0 * F0 * (0.5 * G0 + dF);
+    const double X1 = sigma * G0, X2 = T0 * (0.5 * G0 * G0 + dG * F0);
+    X = X0 + X1 * tau + 0.5 * X2 * tau * tau;
+    Y = std::log(k1 * tau + 0.5 * k2 * tau * tau);
+  };
+  auto emit = [&](double tau, double X, double Y) {
+    r.points.push_back({tau, std::exp(X), no_rotation ? 0.0 : std::exp(X + Y)});
+  };
+
+  std::size_t first = 0;
+  for (; first < tau_out.size() && tau_out[first] <= tau_s; ++first) {
+    const double tau = tau_out[first];
+    if (tau == 0.0) {
+      r.points.push_back({0.0, T0, R0});
+      continue;
+    }
+    double X, Y;
+    start(tau, X, Y);
+    emit(tau, X, Y);
+  }
+  if (first == tau_out.size()) return r;
+
+  OdeProblem p;
+  p.dim = no_rotation ? 1 : 2;
+  p.rhs = [&](double s, std::span<const double> y, std::span<double> dy) {
+    double dX, dY;
+    dtau(y[0], no_rotation ? 0.0 : y[1], dX, dY);
+    const double dtau_ds = std::exp(s) / sigma;  // tau = e^s / sigma
+    dy[0] = dtau_ds * dX;
+    if (!no_rotation) dy[1] = dtau_ds * dY;
+  };
+  std::vector<double> s_out;
+  for (std::size_t i = first; i < tau_out.size(); ++i) s_out.push_back(std::log(sigma * tau_out[i]));
+  double X0, Y0;
+  start(tau_s, X0, Y0);
+  const std::array<double, 2> y0{X0, Y0};
+  std::size_t i = first;
+  r.stats = integrate(p, std::log(sigma * tau_s), std::span<const double>(y0.data(), p.dim), s_out, ode,
+                      [&](double, std::span<const double> y) { emit(tau_out[i++], y[0], no_rotation ? 0.0 : y[1]); });
+  return r;
+}
+
+}  // namespace
+
+double model_error_bound(CoolingModel model, const Material& m, double T0, double R0, double tau_max) {
+  validate(m);
+  if (model == CoolingModel::full) return 0.0;
+  if (model == CoolingModel::automatic) throw InvalidParameter("model", "full, small-mu or smooth", "auto");
+  // Both cheap models keep T on Haff's law, so the translational error is set by
+  //   r_T = sup_alpha |a_T(alpha) - a_T^Haff| / |a_T^Haff|;
+  // since d(T^{-1/2})/dtau = -a_T/2, a relative rate error <= r_T gives |T_model/T - 1| <= 2 r_T + r_T^2.
+  const double haff = 0.25 * (1.0 - m.eps * m.eps);
+  const bool no_rotation = produces_no_rotation(m);
+  if (model == CoolingModel::smooth && no_rotation) return 0.0;  // exact
+  if (R0 == 0.0 && !no_rotation) return infinity;                // both models keep R = 0, the full one does not
+  const double alpha0 = R0 / (m.q * T0);
+  double rT = 0.0, rR = 0.0;
+  const double K = small_mu_K(m);
+  const ReducedRateFunction rates(m);
+  for (double alpha : alpha_grid(alpha0)) {
+    const auto a = rates(alpha);
+    rT = std::max(rT, std::abs(a.trans + haff));
+    if (alpha > 0.0) {
+      // d ln R / dtau = T^{1/2} a_R / (q alpha): compare with the model's 0 (smooth) or -K / sqrt(1+alpha) (small-mu).
+      const double full = a.rot / (m.q * alpha);
+      const double cheap = model == CoolingModel::smooth ? 0.0 : -K / std::sqrt(1.0 + alpha);
+      rR = std::max(rR, std::abs(full - cheap));
+    }
+  }
+  if (haff == 0.0) return rT == 0.0 && rR == 0.0 ? 0.0 : infinity;
+  rT /= haff;
+  const double T_bound = 2.0 * rT + rT * rT;
+  // ln R drifts by at most rR * int T^{1/2} dtau (on the model's Haff T; the T error adds to it at first order).
+  const double I = haff_sqrtT_integral(m.eps, T0, tau_max) * (1.0 + T_bound);
+  const double R_bound = std::expm1(rR * I);
+  return std::max(T_bound, R_bound);
+}
+
+CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
+                   const CoolingOptions& o) {
+  check_inputs(m, T0, R0, tau_out, o);
+  CoolingModel model = o.model;
+  double bound = 0.0;
+  const double tau_max = tau_out.empty() ? 0.0 : tau_out.back();
+  if (model == CoolingModel::automatic) {
+    model = CoolingModel::full;
+    for (CoolingModel cheap : {CoolingModel::smooth, CoolingModel::small_mu}) {
+      const double b = model_error_bound(cheap, m, T0, R0, tau_max);
+      if (b <= o.rtol) {
+        model = cheap;
+        bound = b;
+        break;
+      }
+    }
+  } else {
+    bound = model_error_bound(model, m, T0, R0, tau_max);
+  }
+  CoolingResult r;
+  switch (model) {
+    case CoolingModel::smooth: r = cool_smooth(m, T0, R0, tau_out); break;
+    case CoolingModel::small_mu: r = cool_small_mu(m, T0, R0, tau_out, o); break;
+    default: r = cool_full(m, T0, R0, tau_out, o); break;
+  }
+  r.model_error_bound = bound;
+  if (R0 == 0.0 && produces_no_rotation(m)) r.rotation_identically_zero = true;
+  for (const auto& pt : r.points)
+    if (!std::isfinite(pt.T) || !std::isfinite(pt.R) || !(pt.T > 0.0) || pt.R < 0.0)
+      throw SolverFailure("cooling: the integration produced a non-finite or negative temperature");
+  return r;
+}
+
+}  // namespace roughcool
