@@ -4,6 +4,8 @@ add_library(roughcool_theory
   src/error.cpp
   src/material.cpp
   src/collision.cpp
+  src/asymptotic.cpp
+  src/phase_boundary.cpp
 )
 add_library(roughcool::theory ALIAS roughcool_theory)
 set_target_properties(roughcool_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME roughcool_theory)
