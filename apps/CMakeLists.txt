@@ -2,6 +2,11 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  cmd_ratio.cpp
+  cmd_mu1.cpp
+  cmd_phase.cpp
+  cmd_fig5.cpp
+  cmd_fig6.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
