@@ -58,9 +58,19 @@ AsymptoticFunction::AsymptoticFunction(const Material& m) : m_(m) {
   if (std::isinf(m.mu)) {
     L_ = infinity;
   } else {
-    // Eq. (26) written as (1+eps)^2/2 (mu - mu2)(mu + mu2): no cancellation near mu2.
-    const double m2 = mu2(m.eps);
-    L_ = 0.5 * (1.0 + m.eps) * (1.0 + m.eps) * (m.mu - m2) * (m.mu + m2);
+    // Eq. (26): L = (1+eps)/2 [(1+eps) mu^2 - (1-eps)]. Near mu2 the bracket cancels, so it is formed in
+    // double-double (two-sum, fma): L keeps its relative accuracy down to mu = mu2 (1 +- 1e-16).
+    auto two_sum = [](double a, double b, double& err) {
+      const double s = a + b, bb = s - a;
+      err = (a - (s - bb)) + (b - bb);
+      return s;
+    };
+    double es = 0, ed = 0;
+    const double s = two_sum(1.0, m.eps, es), d = two_sum(1.0, -m.eps, ed);
+    const double u = s * m.mu, eu = std::fma(s, m.mu, -u);
+    const double um = u * m.mu, eum = std::fma(u, m.mu, -um);
+    const double bracket = (um - d) + (eum + eu * m.mu + es * m.mu * m.mu - ed);
+    L_ = 0.5 * s * bracket;
   }
 }
 
