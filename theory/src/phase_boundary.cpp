@@ -125,17 +125,20 @@ FoldPoint mu1_fold(double eps, double beta0, double q, const FoldOptions& opt) {
   auto M = [&](double mu) { return detail::f_at_maximum(eps, beta0, q, mu); };
   // Global bracket on (0, mu2): two zeros just below mu2 (f -> L + a1/x with L -> 0-, a1 > 0),
   // none as mu -> 0 (f -> -(1 - eps^2)/2).
+  // The gap mu2 - mu1 ranges from O(mu2) to 1e-16 mu2 (beta0 -> -1): step the gap 2^-j with growing j.
   double hi = m2, lo = 0;
   bool found = false;
-  for (int j = 1; j <= 52; ++j) {
-    hi = m2 * (1.0 - std::ldexp(1.0, -j));
-    if (M(hi) > 0) {
+  for (int j : {1, 2, 3, 4, 6, 8, 11, 14, 18, 22, 27, 32, 38, 44, 52}) {
+    const double mu = m2 * (1.0 - std::ldexp(1.0, -j));
+    if (M(mu) > 0) {
+      hi = mu;
       found = true;
       break;
     }
+    lo = mu;  // M(lo) <= 0
   }
   if (!found) return finish(eps, beta0, q, infinity, m2, 0);  // fold beyond x ~ 1e16: mu1 = mu2 in double
-  lo = hi;
+  if (lo == 0) lo = hi;
   for (int i = 0; i < 2000 && !(M(lo) < 0); ++i) lo *= 0.5;
   if (!(M(lo) < 0)) throw SolverFailure("mu1: no friction below mu2 without zeros");
   // Coarse TOMS 748 on the sign of max F, then Newton on the extended system for the last digits.
