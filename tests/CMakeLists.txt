@@ -19,37 +19,47 @@ roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::the
 roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::theory)
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 
-# CLI of the phase commands (docs/phase.md): bad input exits with code 2 and one line on stderr.
-if(TARGET roughcool)
-  function(roughcool_cli_expect name expect)
-    add_test(NAME "cli: ${name}" COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> "-DARGS=${ARGN}"
-             -DEXPECT=${expect} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.cmake)
-  endfunction()
-  roughcool_cli_expect(ratio_eps_above_1 2 ratio --eps 1.5 --mu 0.2)
-  roughcool_cli_expect(ratio_beta0_minus_1 2 ratio --beta0 -1 --mu 0.2)
-  roughcool_cli_expect(ratio_q_too_big 2 ratio --q 0.7)
-  roughcool_cli_expect(ratio_beta_min_floor 2 ratio --beta-min 0)
-  roughcool_cli_expect(mu1_eps_negative 2 mu1 --eps -0.1)
-  roughcool_cli_expect(mu1_beta0_above_1 2 mu1 --beta0 1.01)
-  roughcool_cli_expect(mu1_q_zero 2 mu1 --q 0)
-  roughcool_cli_expect(phase_points_1 2 phase --points 1)
-  roughcool_cli_expect(phase_eps_range_above_1 2 phase --eps-max 1.2)
-  roughcool_cli_expect(phase_eps_range_below_0 2 phase --eps-min -0.2)
-  roughcool_cli_expect(phase_eps_range_empty 2 phase --eps-min 0.6 --eps-max 0.5)
-  roughcool_cli_expect(phase_beta0_bad 2 phase --beta0 -1.5)
-  roughcool_cli_expect(fig5_x_min_1 2 fig5 --x-min 1)
-  roughcool_cli_expect(fig6_points_1 2 fig6 --points 1)
-  roughcool_cli_expect(phase_ok 0 phase --points 5)
-  # The commands shown in docs/phase.md, with the key fields of their output.
-  add_test(NAME "cli: ratio intermediate json" COMMAND roughcool ratio --eps 0.9 --mu 0.15 --beta0 0.5 --json)
-  set_tests_properties("cli: ratio intermediate json" PROPERTIES
-    PASS_REGULAR_EXPRESSION "\"stability\":\\[\"stable\",\"unstable\"\\],\"phase\":\"intermediate\",\"critical_ratio\":10\\.35")
-  add_test(NAME "cli: ratio mu inf" COMMAND roughcool ratio --eps 0.9 --mu inf --beta0 0.5 --json)
-  set_tests_properties("cli: ratio mu inf" PROPERTIES PASS_REGULAR_EXPRESSION "\"phase\":\"rough\"")
-  add_test(NAME "cli: mu1 json" COMMAND roughcool mu1 --eps 0.9 --beta0 0.5 --json)
-  set_tests_properties("cli: mu1 json" PROPERTIES PASS_REGULAR_EXPRESSION "\"mu1\":0\\.10236785")
-  add_test(NAME "cli: fig6 inf marker" COMMAND roughcool fig6 --points 3)
-  set_tests_properties("cli: fig6 inf marker" PROPERTIES PASS_REGULAR_EXPRESSION "\n0,inf," FAIL_REGULAR_EXPRESSION "nan")
-  add_test(NAME "cli: fig5" COMMAND roughcool fig5 --points 5)
-  set_tests_properties("cli: fig5" PROPERTIES PASS_REGULAR_EXPRESSION "x,g\\(mu=" FAIL_REGULAR_EXPRESSION "nan")
-endif()
+roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
+
+# Packaging: find_package(roughcool) from an installed tree.
+add_test(NAME package_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer ${CMAKE_CURRENT_BINARY_DIR}/package_consumer_work)
+set_tests_properties(package_consumer PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "consumer: a_T = .* ok")
+
+# CLI checks: roughcool_cli_test(NAME CODE PATTERN ARGS...) runs `roughcool ARGS...` and expects exit CODE and
+# output matching PATTERN (for CODE 2: exactly one line on stderr, nothing on stdout).
+function(roughcool_cli_test name code pattern)
+  add_test(NAME cli_${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${pattern} -- $<TARGET_FILE:roughcool> ${ARGN})
+  set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
+endfunction()
+
+# Phase commands (docs/phase.md): bad input exits with code 2 and one line on stderr.
+roughcool_cli_test(phase_ratio_eps_above_1 2 "error:" ratio --eps 1.5 --mu 0.2)
+roughcool_cli_test(phase_ratio_beta0_minus_1 2 "error:" ratio --beta0 -1 --mu 0.2)
+roughcool_cli_test(phase_ratio_q_too_big 2 "error:" ratio --q 0.7)
+roughcool_cli_test(phase_ratio_beta_min_floor 2 "error:" ratio --beta-min 0)
+roughcool_cli_test(phase_mu1_eps_negative 2 "error:" mu1 --eps -0.1)
+roughcool_cli_test(phase_mu1_beta0_above_1 2 "error:" mu1 --beta0 1.01)
+roughcool_cli_test(phase_mu1_q_zero 2 "error:" mu1 --q 0)
+roughcool_cli_test(phase_phase_points_1 2 "error:" phase --points 1)
+roughcool_cli_test(phase_phase_eps_range_above_1 2 "error:" phase --eps-max 1.2)
+roughcool_cli_test(phase_phase_eps_range_below_0 2 "error:" phase --eps-min -0.2)
+roughcool_cli_test(phase_phase_eps_range_empty 2 "error:" phase --eps-min 0.6 --eps-max 0.5)
+roughcool_cli_test(phase_phase_beta0_bad 2 "error:" phase --beta0 -1.5)
+roughcool_cli_test(phase_fig5_x_min_1 2 "error:" fig5 --x-min 1)
+roughcool_cli_test(phase_fig6_points_1 2 "error:" fig6 --points 1)
+roughcool_cli_test(phase_phase_ok 0 "^eps,mu1,mu2" phase --points 5)
+# The commands shown in docs/phase.md, with the key fields of their output.
+add_test(NAME "cli: ratio intermediate json" COMMAND roughcool ratio --eps 0.9 --mu 0.15 --beta0 0.5 --json)
+set_tests_properties("cli: ratio intermediate json" PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"stability\":\\[\"stable\",\"unstable\"\\],\"phase\":\"intermediate\",\"critical_ratio\":10\\.35")
+add_test(NAME "cli: ratio mu inf" COMMAND roughcool ratio --eps 0.9 --mu inf --beta0 0.5 --json)
+set_tests_properties("cli: ratio mu inf" PROPERTIES PASS_REGULAR_EXPRESSION "\"phase\":\"rough\"")
+add_test(NAME "cli: mu1 json" COMMAND roughcool mu1 --eps 0.9 --beta0 0.5 --json)
+set_tests_properties("cli: mu1 json" PROPERTIES PASS_REGULAR_EXPRESSION "\"mu1\":0\\.10236785")
+add_test(NAME "cli: fig6 inf marker" COMMAND roughcool fig6 --points 3)
+set_tests_properties("cli: fig6 inf marker" PROPERTIES PASS_REGULAR_EXPRESSION "\n0,inf," FAIL_REGULAR_EXPRESSION "nan")
+add_test(NAME "cli: fig5" COMMAND roughcool fig5 --points 5)
+set_tests_properties("cli: fig5" PROPERTIES PASS_REGULAR_EXPRESSION "x,g\\(mu=" FAIL_REGULAR_EXPRESSION "nan")
