@@ -275,3 +275,73 @@ TEST_CASE("Long-time integration of the cooling equations ends on the stable zer
     CHECK(std::abs(z2[1] - z1[1]) < 1e-3);     // R does not
   }
 }
+
+// ---- Consistency with the library's closed-form rates of Eq. (18) (hcs_rates.hpp, written separately).
+#include "roughcool/theory/hcs_rates.hpp"
+#include "roughcool/theory/integrators.hpp"
+
+TEST_CASE("f has the sign and the zeros of (k a_T - a_R)/k from hcs_reduced_rates: f = 2 (k a_T - a_R)/k") {
+  for (const auto& m : materials) {
+    const AsymptoticFunction F(m);
+    for (double a : alpha_grid()) {
+      if (a > 1e15) continue;  // k a_T and a_R are O(alpha) there and cancel to O(1): the quotient is not accurate
+      const ReducedRates r = hcs_reduced_rates(m, a);
+      const ReducedRateTerms t = hcs_reduced_rate_terms(m, a);
+      const double k = m.q * a;
+      const double via_rates = 2 * (k * r.trans - r.rot) / k;
+      // Error budget: each rate is accurate to ~1e-15 of its largest term (hcs_rates.hpp); the combination
+      // scales those by 2 and 2/k; plus f's own 1e-14 of its terms.
+      const double scale_T = std::max({std::abs(t.trans.normal), std::abs(t.trans.production), std::abs(t.trans.friction)});
+      const double scale_R = std::max({std::abs(t.rot.normal), std::abs(t.rot.production), std::abs(t.rot.friction)});
+      const double tol = 1e-13 * (2 * scale_T + 2 * scale_R / k) + 1e-14 * term_scale(m, a);
+      INFO("eps=" << m.eps << " mu=" << m.mu << " beta0=" << m.beta0 << " alpha=" << a);
+      CHECK(std::abs(F.f_alpha(a) - via_rates) <= tol);
+    }
+    // At each zero of f the flow of k stops: a_R = k a_T.
+    for (const auto& z : asymptotic_state(m).zeros) {
+      const ReducedRates r = hcs_reduced_rates(m, z.alpha);
+      CHECK(std::abs(r.rot - z.k * r.trans) <= 1e-12 * (std::abs(r.rot) + std::abs(z.k * r.trans)));
+    }
+  }
+}
+
+TEST_CASE("roughcool::integrate with hcs_reduced_rates to long times: stable zero from R0 = 0, or R survives") {
+  // State (ln T, k) in s with ds = sqrt(T) dtau: d lnT/ds = a_T, dk/ds = a_R - k a_T (docs/phase.md).
+  auto run = [](const Material& m, double k0, double s_end) {
+    OdeProblem p;
+    p.dim = 2;
+    p.rhs = [m](double, std::span<const double> y, std::span<double> dy) {
+      const ReducedRates r = hcs_reduced_rates(m, y[1] / m.q);
+      dy[0] = r.trans;
+      dy[1] = r.rot - y[1] * r.trans;
+    };
+    std::vector<double> y0{0.0, k0}, out;
+    const std::vector<double> t_out{s_end};
+    OdeOptions o;
+    o.rtol = 1e-10;
+    o.atol = 1e-14;
+    integrate(p, 0.0, y0, t_out, o, [&](double, std::span<const double> y) { out.assign(y.begin(), y.end()); });
+    return out;  // ln T, k
+  };
+  {
+    const Material m = mat(0.9, 0.5, 0.5);  // rough
+    CHECK(run(m, 0.0, 3000.0)[1] == Approx(asymptotic_state(m).zeros[0].k).epsilon(1e-7));
+  }
+  {
+    const Material m = mat(0.9, 0.15, 0.5);  // intermediate
+    const auto st = asymptotic_state(m);
+    CHECK(run(m, 0.0, 3000.0)[1] == Approx(st.zeros[0].k).epsilon(1e-7));
+    CHECK(run(m, 0.95 * *st.critical_ratio, 3000.0)[1] == Approx(st.zeros[0].k).epsilon(1e-7));
+    // Above the unstable zero: ln R = ln k + ln T reaches a plateau.
+    const auto a = run(m, 1.05 * *st.critical_ratio, 1000.0), b = run(m, 1.05 * *st.critical_ratio, 2000.0);
+    // T keeps decaying: at large k, a_T -> L/2 (Eq. 26) = -0.027 here, so ln T drops by ~27 over s = 1000.
+    CHECK(b[0] - a[0] == Approx(1000 * AsymptoticFunction(m).limit_large_x() / 2).epsilon(0.02));
+    CHECK(std::abs((std::log(b[1]) + b[0]) - (std::log(a[1]) + a[0])) < 1e-3);  // R does not
+  }
+  {
+    const Material m = mat(0.3, 0.2, 0.5);  // smooth
+    const auto a = run(m, 0.0, 400.0), b = run(m, 0.0, 800.0);
+    CHECK(b[0] < a[0] - 50);
+    CHECK(std::abs((std::log(b[1]) + b[0]) - (std::log(a[1]) + a[0])) < 1e-3);
+  }
+}
