@@ -18,6 +18,7 @@ endfunction()
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::theory)
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
+roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
 
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
 

@@ -3,6 +3,8 @@
 // two zeros; the code follows the argument branch by branch.
 #include "roughcool/theory/asymptotic.hpp"
 
+// Brackets expand by 16 at most 248 times from alpha = 1 (16^249 < 1e300), so alpha stays finite.
+
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
@@ -103,7 +105,7 @@ double AsymptoticFunction::f_alpha(double alpha) const {
   const double y2 = c_ * c_ * X2;
   const double w = 1.0 + y2;
   const double y = c_ * std::sqrt(X2);
-  const double h = X2 / w;  // x^2 / (1 + c^2 x^2)
+  const double h = 1.0 / (1.0 / X2 + c_ * c_);  // x^2 / (1 + c^2 x^2), finite when c^2 x^2 overflows
   const double A = 1.0 / w + atan_over_y(y);
   if (y2 <= 1.0) return e2 * h * (1.0 - inv_q2a) + e_ * Q_ * A - E_;  // Eq. (23) as printed
   // y > 1: split off the limit L (Eq. 26), 2 e^2 h = 2 e^2/c^2 - 2 e^2/(c^2 w). Every remaining term is
@@ -172,7 +174,7 @@ FixedPoint make_point(double alpha, double q, Stability s) {
 // Smallest alpha_lo <= start with f(alpha_lo) < 0: f -> -inf as alpha -> 0 (Eq. 25).
 double below(const AsymptoticFunction& F, double start) {
   double a = start;
-  for (int i = 0; i < 400 && !(F.f_alpha(a) < 0); ++i) a *= 0.125;
+  for (int i = 0; i < 1000 && a > 1e-290 && !(F.f_alpha(a) < 0); ++i) a *= 0.125;
   if (!(F.f_alpha(a) < 0)) throw SolverFailure("asymptotic_state: no alpha with f < 0 near x = 1");
   return a;
 }
@@ -201,7 +203,7 @@ AsymptoticState asymptotic_state(const Material& m) {
   if (L >= 0) {
     // Phi > 0 everywhere (all its terms are >= 0 and B > 0): F increasing, exactly one zero.
     double hi = 1.0;
-    for (int i = 0; i < 400 && !(F.f_alpha(hi) > 0); ++i) hi *= 16.0;
+    for (int i = 0; i < 249 && !(F.f_alpha(hi) > 0); ++i) hi *= 16.0;
     if (!(F.f_alpha(hi) > 0)) throw SolverFailure("asymptotic_state: f stays <= 0 although L >= 0");
     const double lo = below(F, hi);
     st.zeros.push_back(make_point(detail::root_in_alpha(fa, lo, hi), q, Stability::stable));
@@ -211,8 +213,8 @@ AsymptoticState asymptotic_state(const Material& m) {
   }
   // L < 0: Phi decreases from +inf to 2L < 0; its zero alpha* is the unique maximum of F.
   double hi = 1.0, lo = 1.0;
-  for (int i = 0; i < 400 && !(F.fold_indicator(hi) < 0); ++i) hi *= 16.0;
-  for (int i = 0; i < 400 && !(F.fold_indicator(lo) > 0); ++i) lo *= 0.0625;
+  for (int i = 0; i < 249 && !(F.fold_indicator(hi) < 0); ++i) hi *= 16.0;
+  for (int i = 0; i < 249 && !(F.fold_indicator(lo) > 0); ++i) lo *= 0.0625;
   if (!(F.fold_indicator(hi) < 0) || !(F.fold_indicator(lo) > 0))
     throw SolverFailure("asymptotic_state: could not bracket the maximum of F");
   const double astar =
@@ -234,7 +236,7 @@ AsymptoticState asymptotic_state(const Material& m) {
   }
   // Two zeros: one on each side of alpha*. f -> L < 0 as alpha -> inf.
   double up = astar * 2.0;
-  for (int i = 0; i < 400 && !(F.f_alpha(up) < 0); ++i) up *= 16.0;
+  for (int i = 0; i < 249 && up < 1e280 && !(F.f_alpha(up) < 0); ++i) up *= 16.0;
   if (!(F.f_alpha(up) < 0)) throw SolverFailure("asymptotic_state: f does not return below 0");
   const double a1 = detail::root_in_alpha(fa, below(F, astar), astar);
   const double a2 = detail::root_in_alpha(fa, astar, up);

@@ -64,8 +64,8 @@ double f_at_maximum(double eps, double beta0, double q, double mu, double* alpha
   const auto F = at(eps, beta0, q, mu);
   if (F.limit_large_x() >= 0) return 1.0;  // F increasing: one zero, never a fold
   double hi = 1.0, lo = 1.0;
-  for (int i = 0; i < 400 && !(F.fold_indicator(hi) < 0); ++i) hi *= 16.0;
-  for (int i = 0; i < 400 && !(F.fold_indicator(lo) > 0); ++i) lo *= 0.0625;
+  for (int i = 0; i < 249 && !(F.fold_indicator(hi) < 0); ++i) hi *= 16.0;
+  for (int i = 0; i < 249 && !(F.fold_indicator(lo) > 0); ++i) lo *= 0.0625;
   if (!(F.fold_indicator(hi) < 0) || !(F.fold_indicator(lo) > 0))
     throw SolverFailure("mu1: could not bracket the maximum of F");
   const double a = root_in_alpha([&F](double al) { return F.fold_indicator(al); }, lo, hi);
