@@ -4,6 +4,11 @@ add_executable(roughcool
   output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
+  cmd_ratio.cpp
+  cmd_mu1.cpp
+  cmd_phase.cpp
+  cmd_fig5.cpp
+  cmd_fig6.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
