@@ -2,8 +2,10 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  cmd_sim.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_link_libraries(roughcool PRIVATE roughcool::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(roughcool PRIVATE roughcool::sim)
 install(TARGETS roughcool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

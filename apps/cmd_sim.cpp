@@ -1,0 +1,192 @@
+// roughcool sim: event-driven simulation of the paper's protocol (Sec. 3.2), see docs/sim.md.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/sim/run.hpp"
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+namespace {
+
+struct SimOptions {
+  MaterialOptions mat;
+  sim::Params p;
+  sim::RunOptions run;
+  double kappa = 0;
+  int replicas = 1;
+  int threads = 0;
+  std::string queue = "calendar";
+  std::size_t N = 3250;
+};
+
+// Progress bar with ETA on stderr, only when stderr is a terminal.
+class ProgressBar {
+ public:
+  ProgressBar() : enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+  void operator()(double f) {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(m_);
+    const auto now = std::chrono::steady_clock::now();
+    if (f < 1.0 && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double el = std::chrono::duration<double>(now - start_).count();
+    const int width = 40, full = static_cast<int>(std::clamp(f, 0.0, 1.0) * width);
+    const std::string eta = f > 1e-3 ? fmt::format("{:.0f}s", el * (1.0 - f) / f) : std::string("?");
+    std::fprintf(stderr, "\r[%s%s] %5.1f%%  elapsed %.0fs  ETA %s ", std::string(full, '#').c_str(),
+                 std::string(width - full, '.').c_str(), 100.0 * f, el, eta.c_str());
+    if (f >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool enabled_;
+  std::mutex m_;
+  std::chrono::steady_clock::time_point start_, last_{};
+};
+
+void prepare_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(fmt::format("cannot create output directory '{}'", dir));
+  const std::string probe = (std::filesystem::path(dir) / ".roughcool-write-test.tmp").string();
+  {
+    std::ofstream out(probe);
+    if (!(out << "x")) throw InputError(fmt::format("output directory '{}' is not writable", dir));
+  }
+  std::remove(probe.c_str());
+}
+
+void run_sim(SimOptions& o) {
+  o.p.N = o.N;
+  o.p.material = o.mat.get();
+  o.p.cohesion.kappa = o.kappa;
+  if (o.queue == "heap") o.p.queue = sim::QueueKind::binary_heap;
+  if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
+  sim::validate(o.p);
+  sim::validate(o.run);
+  prepare_directory(o.run.dir);
+
+  ProgressBar bar;
+  const auto results = sim::run_replicas(o.p, o.run, o.replicas, o.threads, [&](double f) { bar(f); });
+
+  Metadata meta = Metadata::for_command("sim");
+  meta.material(o.p.material)
+      .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)")
+      .set("method", "event-driven MD: cell lists with crossing events, calendar queue, lazy updates, "
+                     "velocity rescaling; paper protocol Sec. 3.2")
+      .set("N", o.p.N)
+      .set("phi", o.p.phi)
+      .set("cohesion_kappa", o.p.cohesion.kappa)
+      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
+      .set("tc", o.p.tc)
+      .set("tc_fallback", "eps = 1, beta = -1 (elastic smooth)")
+      .set("equilibration_collisions_per_particle", o.p.equilibration)
+      .set("epoch_collisions_per_particle", o.p.epoch)
+      .set("collapse_ratio", o.p.collapse_ratio)
+      .set("queue", o.queue)
+      .set("tau_max", o.run.tau_max)
+      .set("points_per_decade", o.run.points_per_decade)
+      .set("tau_first", o.run.tau_first)
+      .set("seed", o.p.seed)
+      .set("replicas", o.replicas)
+      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n g(a), g(a) = (1-phi/2)/(1-phi)^3; "
+                             "T_tr(0) measured at the switch after equilibration")
+      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
+  std::uint64_t coll = 0, tce = 0;
+  for (const auto& r : results) {
+    coll += r.collisions;
+    tce += r.tc_elastic;
+  }
+  meta.set("collisions", coll).set("tc_elastic_collisions", tce);
+
+  Table t;
+  if (o.replicas == 1) {
+    t.columns = {"tau", "T", "R", "collisions_per_particle"};
+    for (const auto& r : results[0].rows) t.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
+  } else {
+    for (int k = 0; k < o.replicas; ++k) {
+      Table tk;
+      tk.columns = {"tau", "T", "R", "collisions_per_particle"};
+      for (const auto& r : results[static_cast<std::size_t>(k)].rows)
+        tk.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
+      Metadata mk = meta;
+      mk.set("stream", k);
+      write_table(mk, tk, false,
+                  (std::filesystem::path(o.run.dir) / fmt::format("replica_{:03d}", k) / "timeseries.csv").string());
+    }
+    t.columns = {"tau", "T", "T_se", "R", "R_se", "collisions_per_particle", "collisions_per_particle_se"};
+    t.rows = sim::replica_means(results);
+    meta.set("statistics", "mean over replicas and standard error (sample sd / sqrt(M))");
+  }
+  for (const auto& row : t.rows)
+    for (double x : row)
+      if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
+  write_table(meta, t, false, (std::filesystem::path(o.run.dir) / "timeseries.csv").string());
+}
+
+RegisterCommand reg{"sim", [](CLI::App& parent) {
+  auto o = std::make_shared<SimOptions>();
+  auto* c = parent.add_subcommand(
+      "sim", "event-driven simulation of a freely cooling gas of rough spheres (paper protocol, Sec. 3.2): lattice "
+             "start, equilibration as elastic smooth spheres, switch to (eps, mu, beta0), time series of T and R");
+  o->mat.add_to(*c);
+  c->add_option("--N", o->N, "number of spheres (>= 2; the box must be at least 3 diameters wide)")
+      ->capture_default_str();
+  c->add_option("--phi", o->p.phi, "volume fraction N (pi/6) a^3 / L^3 (simple-cubic lattice start)")
+      ->capture_default_str();
+  c->add_option("--cohesion", o->kappa,
+                "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5) (velocities in units of the thermal "
+                "speed at the switch); 0 = plain Coulomb friction")
+      ->capture_default_str();
+  c->add_option("--tc", o->p.tc,
+                "t_c model duration in units of tau: a collision involving a sphere that collided less than t_c "
+                "ago is elastic and smooth (eps = 1, beta = -1); 0 = off")
+      ->capture_default_str();
+  c->add_option("--tau-max", o->run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
+  c->add_option("--seed", o->p.seed, "random seed (replica k uses stream id k)")->capture_default_str();
+  c->add_option("--replicas", o->replicas, "independent replicas (stream ids 0..M-1); M > 1 writes means and "
+                                           "standard errors")
+      ->capture_default_str();
+  c->add_option("--threads", o->threads, "threads for replicas (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  c->add_flag("--check", o->run.check,
+              "check invariants (no overlaps, momentum, energy bookkeeping) at every synchronisation point");
+  c->add_option("--out", o->run.dir, "output directory (timeseries.csv, checkpoint.bin, snapshots)")->required();
+  c->add_option("--snapshot-tau", o->run.snapshot_tau,
+                "write all (v, omega) at these tau values (binary format, docs/sim.md)")
+      ->delimiter(',');
+  c->add_option("--points-per-decade", o->run.points_per_decade, "time-series points per decade of tau")
+      ->capture_default_str();
+  c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
+  c->add_option("--equilibration", o->p.equilibration,
+                "collisions per particle as elastic smooth spheres before the switch")
+      ->capture_default_str();
+  c->add_option("--epoch", o->p.epoch,
+                "collisions per particle between synchronisation points (rescaling, checks, checkpoints)")
+      ->capture_default_str();
+  c->add_option("--collapse-ratio", o->p.collapse_ratio,
+                "stop as inelastic collapse when the collision rate exceeds this multiple of Enskog's")
+      ->capture_default_str();
+  c->add_option("--checkpoint-every", o->run.checkpoint_seconds,
+                "seconds of wall time between checkpoints (0 = at every synchronisation point)")
+      ->capture_default_str();
+  c->add_flag("--resume", o->run.resume, "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run)");
+  c->add_option("--queue", o->queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)")
+      ->check(CLI::IsMember({"calendar", "heap"}))
+      ->capture_default_str();
+  c->callback([o] { run_sim(*o); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app

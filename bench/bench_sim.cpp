@@ -1,0 +1,72 @@
+// Collisions per CPU-second of the event-driven engine at phi = 0.101 (docs/bench/sim.md).
+// Usage: bench_sim [N ...] [--repeats R] [--collisions-per-particle C] [--queues calendar,heap]
+// For every N: elastic smooth spheres and Walton cooling (eps 0.9, mu 0.5, beta0 0.5), each with the calendar
+// queue and with the binary-heap variant, measured side by side in the same process; medians over R repeats.
+#include <fmt/format.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "roughcool/sim/simulation.hpp"
+
+using namespace roughcool;
+
+static double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+int main(int argc, char** argv) {
+  std::vector<std::size_t> Ns;
+  int repeats = 3;
+  double cpp = 4.0;  // collisions per particle measured (after 10 per particle of warm-up)
+  std::vector<sim::QueueKind> queues{sim::QueueKind::calendar, sim::QueueKind::binary_heap};
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    if (s == "--repeats") repeats = std::atoi(argv[++a]);
+    else if (s == "--collisions-per-particle") cpp = std::atof(argv[++a]);
+    else if (s == "--calendar-only") queues = {sim::QueueKind::calendar};
+    else Ns.push_back(static_cast<std::size_t>(std::atof(s.c_str())));
+  }
+  if (Ns.empty()) Ns = {3250, 32000};
+  fmt::print("# phi = 0.101; medians of {} repeats; {} collisions per particle measured after warm-up\n", repeats, cpp);
+  fmt::print("{:>8} {:>8} {:>9} {:>14} {:>10} {:>12}\n", "N", "model", "queue", "coll/CPU-s", "min..max", "bytes/part");
+  for (std::size_t N : Ns) {
+    for (int model = 0; model < 2; ++model) {
+      for (auto q : queues) {
+        std::vector<double> rates;
+        std::size_t bytes = 0;
+        for (int r = 0; r < repeats; ++r) {
+          sim::Params p;
+          p.N = N;
+          p.phi = 0.101;
+          p.queue = q;
+          p.seed = 12345 + static_cast<std::uint64_t>(r);
+          if (model == 0) {
+            p.material = {1.0, 0.0, 1.0, -1.0, 0.4};  // elastic smooth
+          } else {
+            p.material = {0.9, 0.5, 0.5, -1.0, 0.4};  // Walton cooling
+          }
+          p.equilibration = 10;  // warm-up (elastic smooth), leaves the lattice
+          sim::Simulation s(p);
+          s.equilibrate();
+          const auto n = static_cast<std::uint64_t>(cpp * static_cast<double>(N) / 2);
+          const double t0 = cpu_seconds();
+          s.run_collisions(n);
+          const double t1 = cpu_seconds();
+          rates.push_back(static_cast<double>(n) / (t1 - t0));
+          bytes = s.memory_bytes();
+        }
+        std::sort(rates.begin(), rates.end());
+        fmt::print("{:>8} {:>8} {:>9} {:>14.4g} {:>4.3g}..{:<4.3g} {:>12.1f}\n", N, model == 0 ? "smooth" : "walton",
+                   q == sim::QueueKind::calendar ? "calendar" : "heap", rates[rates.size() / 2], rates.front(),
+                   rates.back(), static_cast<double>(bytes) / static_cast<double>(N));
+        std::fflush(stdout);
+      }
+    }
+  }
+}

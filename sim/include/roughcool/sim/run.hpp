@@ -1,0 +1,62 @@
+#pragma once
+// The paper's protocol as a driver: lattice start, equilibration, switch, free cooling to tau_max with a
+// log-spaced time series, snapshots, periodic checkpoints and resumption, and independent replicas on threads.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "roughcool/sim/simulation.hpp"
+
+namespace roughcool::sim {
+
+struct RunOptions {
+  double tau_max = 100.0;             ///< > 0
+  int points_per_decade = 10;         ///< time-series grid: tau = 0, 10^(k/ppd) >= tau_first, ..., tau_max
+  double tau_first = 0.01;            ///< first nonzero grid point
+  std::vector<double> snapshot_tau;   ///< strictly increasing, in (0, tau_max]
+  std::string dir;                    ///< directory for checkpoint.bin and snapshots; "" = write nothing
+  double checkpoint_seconds = 60.0;   ///< wall time between checkpoints (taken at synchronisation points); 0 = all
+  bool checkpoints = true;
+  bool resume = false;                ///< continue from dir/checkpoint.bin
+  bool check = false;                 ///< check_invariants() at every synchronisation point and at the end
+};
+
+/// Throws InvalidParameter for bad options.
+void validate(const RunOptions& o);
+
+/// The time-series grid for tau_max (the grid points below tau_max do not depend on tau_max, so series of
+/// different lengths agree where they overlap).
+std::vector<double> tau_grid(const RunOptions& o);
+
+struct Row {
+  double tau, T, R, collisions_per_particle;
+};
+
+struct RunResult {
+  std::vector<Row> rows;
+  std::uint64_t collisions = 0;           ///< since the switch
+  std::uint64_t tc_elastic = 0;           ///< collisions made elastic by the t_c model
+  std::vector<std::string> snapshots;     ///< files written
+  bool resumed = false;
+  double resumed_from_tau = 0;
+};
+
+/// Progress callback: fraction done in [0, 1] (by log(1 + tau)).
+using Progress = std::function<void(double)>;
+
+/// One replica (params.stream is its stream id). Throws InputError for an unreadable or corrupt checkpoint.
+RunResult run(const Params& params, const RunOptions& opts, const Progress& progress = {});
+
+/// M replicas with stream ids 0..M-1 on `threads` threads (0 = all cores). Replica k writes into
+/// dir/replica_k when M > 1. Results come back in replica order, so output is independent of threads.
+std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads = 0,
+                                    const Progress& progress = {});
+
+/// Mean and standard error over replicas at each grid point: tau, T, T_se, R, R_se, cpp, cpp_se.
+std::vector<std::vector<double>> replica_means(const std::vector<RunResult>& r);
+
+/// Name of the snapshot file for the k-th requested tau.
+std::string snapshot_name(std::size_t k, double tau);
+
+}  // namespace roughcool::sim

@@ -1,0 +1,52 @@
+#pragma once
+// Snapshots of all velocities and angular velocities at a given tau, in a small binary format
+// (docs/sim.md, "Snapshot format"). All numbers little-endian (the format is only written on such machines):
+//
+//   offset  size  field
+//        0     8  magic "RCSNAP01"
+//        8     4  uint32 format version (1)
+//       12     4  uint32 header size in bytes (96)
+//       16     8  uint64 N
+//       24     8  double tau
+//       32     8  double scale S: stored values are S times the physical ones (units sqrt(T_tr(0)), a = m = 1)
+//       40     8  double T_tr   (physical, units of T_tr(0))
+//       48     8  double T_rot  (physical)
+//       56     8  double q = 4 I / (m a^2)
+//       64     8  uint64 seed
+//       72     8  uint64 stream id (replica)
+//       80     8  uint64 collisions since the switch
+//       88     4  uint32 CRC-32 (Boost.CRC crc_32_type) of the header with this field zeroed, then the arrays
+//       92     4  uint32 zero
+//       96  24 N  double v[N][3]
+//  96+24N   24 N  double w[N][3]
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace roughcool::sim {
+
+struct Snapshot {
+  std::uint64_t N = 0;
+  double tau = 0, scale = 1, T_tr = 0, T_rot = 0, q = 0.4;
+  std::uint64_t seed = 0, stream = 0, collisions = 0;
+  std::vector<double> v, w;  ///< 3N each, engine (scaled) units
+
+  /// Physical velocity component (units sqrt(T_tr(0))) of particle i, dimension d.
+  double v_phys(std::size_t i, int d) const { return v[3 * i + static_cast<std::size_t>(d)] / scale; }
+  double w_phys(std::size_t i, int d) const { return w[3 * i + static_cast<std::size_t>(d)] / scale; }
+};
+
+/// Writes through a temporary file and rename(2). Throws InputError if the file cannot be written.
+void write_snapshot(const std::string& path, const Snapshot& s);
+/// Reads and verifies magic, version, size and checksum. Throws InputError on any mismatch.
+Snapshot read_snapshot(const std::string& path);
+
+namespace detail {
+std::uint32_t crc32(const void* data, std::size_t n);
+/// Writes bytes to `path` through `path.tmp` and rename(2); InputError on failure.
+void write_file_atomically(const std::string& path, const std::string& bytes);
+/// Whole file; InputError naming `what` if it cannot be read.
+std::string read_file(const std::string& path, const std::string& what);
+}  // namespace detail
+
+}  // namespace roughcool::sim

@@ -1,0 +1,204 @@
+#pragma once
+// Event queues keyed by (time, particle): every particle owns exactly one entry (its earliest predicted event).
+// Ties are broken by particle index, so the order of events is a function of the times alone and does not
+// depend on the queue's internal layout (needed for bit-identical restarts).
+//
+// Calendar mode: a Paul-type calendar queue (G. Paul, J. Comput. Phys. 221 (2007) 615): nb buckets of width dt
+// form a "year" window; events beyond it wait in an overflow list that is redistributed once per year. Each
+// bucket is an intrusive doubly-linked list (O(1) insert and delete); the current bucket is scanned for its
+// minimum (it holds a few events by the choice of dt). Heap mode: an indexed binary heap, O(log N).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace roughcool::sim::detail {
+
+class EventQueue {
+ public:
+  static constexpr std::int64_t never = std::numeric_limits<std::int64_t>::max() / 4;
+
+  void reset(std::size_t n, bool heap, double t0, double dt) {
+    heap_mode_ = heap;
+    key_.assign(n, std::numeric_limits<double>::infinity());
+    if (heap_mode_) {
+      heap_.clear();
+      pos_.assign(n, -1);
+      return;
+    }
+    nb_ = 1;
+    while (nb_ < n) nb_ <<= 1;
+    mask_ = nb_ - 1;
+    head_.assign(nb_, -1);
+    next_.assign(n, -1);
+    prev_.assign(n, -1);
+    bucket_.assign(n, 0);
+    where_.assign(n, nowhere);
+    t0_ = t0;
+    inv_dt_ = (dt > 0 && std::isfinite(dt)) ? 1.0 / dt : 1.0;
+    cur_ = 0;
+    in_window_ = 0;
+    overflow_ = -1;
+  }
+
+  double key(std::int32_t i) const { return key_[i]; }
+
+  /// Inserts i with time t, or moves it there.
+  void update(std::int32_t i, double t) {
+    if (heap_mode_) {
+      key_[i] = t;
+      if (pos_[i] < 0) {
+        pos_[i] = static_cast<std::int32_t>(heap_.size());
+        heap_.push_back(i);
+        sift_up(pos_[i]);
+      } else {
+        sift_up(pos_[i]);
+        sift_down(pos_[i]);
+      }
+      return;
+    }
+    if (where_[i] != nowhere) unlink(i);
+    key_[i] = t;
+    link(i);
+  }
+
+  /// Particle with the smallest (time, index); -1 if no finite event exists.
+  std::int32_t top() {
+    if (heap_mode_) {
+      if (heap_.empty() || !std::isfinite(key_[heap_[0]])) return -1;
+      return heap_[0];
+    }
+    for (;;) {
+      if (in_window_ == 0) {
+        // Jump to the year of the earliest overflow event.
+        std::int64_t kmin = never;
+        for (std::int32_t i = overflow_; i >= 0; i = next_[i]) kmin = std::min(kmin, bucket_[i]);
+        if (kmin >= never) return -1;
+        cur_ = kmin - (kmin & static_cast<std::int64_t>(mask_));
+        redistribute();
+        continue;
+      }
+      std::int32_t i = head_[cur_ & static_cast<std::int64_t>(mask_)];
+      if (i < 0) {
+        ++cur_;
+        if ((cur_ & static_cast<std::int64_t>(mask_)) == 0) redistribute();
+        continue;
+      }
+      std::int32_t best = i;
+      for (i = next_[i]; i >= 0; i = next_[i])
+        if (key_[i] < key_[best] || (key_[i] == key_[best] && i < best)) best = i;
+      return best;
+    }
+  }
+
+  std::size_t memory_bytes() const {
+    return key_.capacity() * sizeof(double) + head_.capacity() * 4 + next_.capacity() * 4 + prev_.capacity() * 4 +
+           bucket_.capacity() * 8 + where_.capacity() + heap_.capacity() * 4 + pos_.capacity() * 4;
+  }
+
+ private:
+  static constexpr std::uint8_t nowhere = 0, in_bucket = 1, in_overflow = 2;
+
+  std::int64_t bucket_of(double t) const {
+    if (!(t < std::numeric_limits<double>::infinity())) return never;
+    const double x = (t - t0_) * inv_dt_;
+    if (!(x < static_cast<double>(never))) return never;
+    return std::max(cur_, static_cast<std::int64_t>(std::floor(x)));
+  }
+
+  void push_front(std::int32_t i, std::int32_t* h) {
+    prev_[i] = -1;
+    next_[i] = *h;
+    if (*h >= 0) prev_[*h] = i;
+    *h = i;
+  }
+
+  void link(std::int32_t i) {
+    const std::int64_t k = bucket_of(key_[i]);
+    bucket_[i] = k;
+    if (k < cur_ + static_cast<std::int64_t>(nb_)) {
+      where_[i] = in_bucket;
+      ++in_window_;
+      push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
+    } else {
+      where_[i] = in_overflow;
+      push_front(i, &overflow_);
+    }
+  }
+
+  void unlink(std::int32_t i) {
+    const bool bucket = where_[i] == in_bucket;
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
+    else if (bucket)
+      head_[bucket_[i] & static_cast<std::int64_t>(mask_)] = next_[i];
+    else
+      overflow_ = next_[i];
+    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+    if (bucket) --in_window_;
+    where_[i] = nowhere;
+  }
+
+  // At a year boundary all overflow events lie at or beyond it; move those inside the new year's window.
+  void redistribute() {
+    std::int32_t i = overflow_;
+    overflow_ = -1;
+    while (i >= 0) {
+      const std::int32_t nx = next_[i];
+      const std::int64_t k = bucket_[i];
+      if (k < cur_ + static_cast<std::int64_t>(nb_)) {
+        where_[i] = in_bucket;
+        ++in_window_;
+        push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
+      } else {
+        push_front(i, &overflow_);
+      }
+      i = nx;
+    }
+  }
+
+  bool less(std::int32_t a, std::int32_t b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+  void sift_up(std::int32_t p) {
+    const std::int32_t x = heap_[p];
+    while (p > 0) {
+      const std::int32_t parent = (p - 1) / 2;
+      if (!less(x, heap_[parent])) break;
+      heap_[p] = heap_[parent];
+      pos_[heap_[p]] = p;
+      p = parent;
+    }
+    heap_[p] = x;
+    pos_[x] = p;
+  }
+  void sift_down(std::int32_t p) {
+    const std::int32_t n = static_cast<std::int32_t>(heap_.size());
+    const std::int32_t x = heap_[p];
+    for (;;) {
+      std::int32_t c = 2 * p + 1;
+      if (c >= n) break;
+      if (c + 1 < n && less(heap_[c + 1], heap_[c])) ++c;
+      if (!less(heap_[c], x)) break;
+      heap_[p] = heap_[c];
+      pos_[heap_[p]] = p;
+      p = c;
+    }
+    heap_[p] = x;
+    pos_[x] = p;
+  }
+
+  bool heap_mode_ = false;
+  std::vector<double> key_;
+  // calendar
+  std::vector<std::int32_t> head_, next_, prev_;
+  std::vector<std::int64_t> bucket_;
+  std::vector<std::uint8_t> where_;
+  std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
+  std::int64_t cur_ = 0;
+  std::int32_t overflow_ = -1;
+  double t0_ = 0, inv_dt_ = 1;
+  // heap
+  std::vector<std::int32_t> heap_, pos_;
+};
+
+}  // namespace roughcool::sim::detail

@@ -1,0 +1,314 @@
+#include "roughcool/sim/run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "roughcool/sim/snapshot.hpp"
+
+namespace roughcool::sim {
+
+void validate(const RunOptions& o) {
+  if (!(o.tau_max > 0.0 && std::isfinite(o.tau_max))) throw InvalidParameter("tau-max", "(0, inf)", o.tau_max);
+  if (o.points_per_decade < 1 || o.points_per_decade > 1000)
+    throw InvalidParameter("points-per-decade", "[1, 1000]", o.points_per_decade);
+  if (!(o.tau_first > 0.0 && std::isfinite(o.tau_first))) throw InvalidParameter("tau-first", "(0, inf)", o.tau_first);
+  for (std::size_t i = 0; i < o.snapshot_tau.size(); ++i) {
+    const double t = o.snapshot_tau[i];
+    if (!(t > 0.0 && t <= o.tau_max)) throw InvalidParameter("snapshot-tau", "values in (0, tau_max]", t);
+    if (i > 0 && !(t > o.snapshot_tau[i - 1])) throw InvalidParameter("snapshot-tau", "strictly increasing", t);
+  }
+  if (!(o.checkpoint_seconds >= 0.0)) throw InvalidParameter("checkpoint-every", "[0, inf) seconds", o.checkpoint_seconds);
+}
+
+std::vector<double> tau_grid(const RunOptions& o) {
+  std::vector<double> g{0.0};
+  const double ppd = o.points_per_decade;
+  // Integer k keeps the points reproducible: tau_k = 10^(k/ppd).
+  for (long k = static_cast<long>(std::ceil(ppd * std::log10(o.tau_first) - 1e-9));; ++k) {
+    const double t = std::pow(10.0, static_cast<double>(k) / ppd);
+    if (t >= o.tau_max * (1 - 1e-12)) break;
+    g.push_back(t);
+  }
+  g.push_back(o.tau_max);
+  return g;
+}
+
+std::string snapshot_name(std::size_t k, double tau) { return fmt::format("snapshot_{:03d}_tau_{:.6g}.bin", k, tau); }
+
+namespace {
+
+constexpr char ckpt_magic[8] = {'R', 'C', 'S', 'I', 'M', 'C', 'K', 'P'};
+constexpr std::uint32_t ckpt_version = 1;
+
+template <class T>
+void put(std::string& s, const T& x) {
+  s.append(reinterpret_cast<const char*>(&x), sizeof(T));
+}
+template <class T>
+T get(const std::string& s, std::size_t& pos) {
+  if (pos + sizeof(T) > s.size()) throw InputError("checkpoint is truncated");
+  T x;
+  std::memcpy(&x, s.data() + pos, sizeof(T));
+  pos += sizeof(T);
+  return x;
+}
+
+// Everything that must agree between the run that wrote a checkpoint and the one resuming it (not tau_max).
+std::vector<std::pair<const char*, double>> identity(const Params& p, const RunOptions& o) {
+  std::vector<std::pair<const char*, double>> v = {
+      {"N", static_cast<double>(p.N)}, {"phi", p.phi}, {"eps", p.material.eps}, {"mu", p.material.mu},
+      {"beta0", p.material.beta0}, {"beta-min", p.material.beta_min}, {"q", p.material.q},
+      {"cohesion", p.cohesion.kappa}, {"tc", p.tc}, {"equilibration", p.equilibration}, {"epoch", p.epoch},
+      {"collapse-ratio", p.collapse_ratio}, {"seed", static_cast<double>(p.seed)},
+      {"stream", static_cast<double>(p.stream)}, {"queue", static_cast<double>(static_cast<int>(p.queue))},
+      {"points-per-decade", static_cast<double>(o.points_per_decade)}, {"tau-first", o.tau_first}};
+  return v;
+}
+
+struct DriverState {
+  std::size_t next_stop = 0;
+  std::vector<Row> rows;
+};
+
+std::string encode_checkpoint(const Params& p, const RunOptions& o, const DriverState& d, const Simulation& sim) {
+  std::string payload;
+  put<std::uint64_t>(payload, p.seed);  // exact integer copies (doubles above 2^53 would be lossy)
+  put<std::uint64_t>(payload, p.stream);
+  for (const auto& [name, value] : identity(p, o)) put(payload, value);
+  put<std::uint64_t>(payload, d.next_stop);
+  put<std::uint64_t>(payload, d.rows.size());
+  for (const auto& r : d.rows) put(payload, r);
+  sim.save_state(payload);
+  std::string b(ckpt_magic, 8);
+  put(b, ckpt_version);
+  put<std::uint32_t>(b, 0);
+  put<std::uint64_t>(b, payload.size());
+  b += payload;
+  put(b, detail::crc32(payload.data(), payload.size()));
+  return b;
+}
+
+Simulation decode_checkpoint(const std::string& path, const Params& p, const RunOptions& o, DriverState& d) {
+  const std::string b = detail::read_file(path, "checkpoint");
+  const auto bad = [&](const std::string& why) { return InputError(fmt::format("checkpoint '{}' {}", path, why)); };
+  if (b.size() < 24 || std::memcmp(b.data(), ckpt_magic, 8) != 0) throw bad("is not a roughcool checkpoint");
+  std::size_t pos = 8;
+  if (get<std::uint32_t>(b, pos) != ckpt_version) throw bad("has an unknown format version");
+  get<std::uint32_t>(b, pos);
+  const auto n = get<std::uint64_t>(b, pos);
+  if (n != b.size() - 24 - 4) throw bad("is truncated or corrupt");
+  const std::string payload = b.substr(24, n);
+  std::size_t cpos = 24 + n;
+  if (get<std::uint32_t>(b, cpos) != detail::crc32(payload.data(), payload.size()))
+    throw bad("is corrupt (checksum mismatch)");
+  pos = 0;
+  if (get<std::uint64_t>(payload, pos) != p.seed) throw bad("was written with a different seed");
+  if (get<std::uint64_t>(payload, pos) != p.stream) throw bad("was written for a different replica");
+  for (const auto& [name, value] : identity(p, o)) {
+    const double stored = get<double>(payload, pos);
+    if (!(stored == value || (std::isnan(stored) && std::isnan(value))))
+      throw bad(fmt::format("was written with {} = {}, not {}", name, stored, value));
+  }
+  d.next_stop = get<std::uint64_t>(payload, pos);
+  const auto rows = get<std::uint64_t>(payload, pos);
+  if (rows > payload.size() / sizeof(Row)) throw bad("is corrupt");
+  d.rows.resize(rows);
+  for (auto& r : d.rows) r = get<Row>(payload, pos);
+  Simulation sim = Simulation::load_state(p, payload, pos);
+  if (pos != payload.size()) throw bad("is corrupt (trailing data)");
+  return sim;
+}
+
+void check_or_throw(const Simulation& sim) {
+  const InvariantReport r = sim.check_invariants();
+  if (!r.ok()) throw SolverFailure(fmt::format("invariant check failed at tau = {:.6g}: {}", sim.tau(), r.problems[0]));
+}
+
+}  // namespace
+
+RunResult run(const Params& params, const RunOptions& opts, const Progress& progress) {
+  validate(params);
+  validate(opts);
+  // Stop points: the grid and the snapshot times, merged; kind 0 = row, 1 = snapshot (index), 2 = both.
+  const std::vector<double> grid = tau_grid(opts);
+  struct StopPoint {
+    double tau;
+    bool row;
+    int snap;
+  };
+  std::vector<StopPoint> stops;
+  {
+    std::size_t a = 0, b = 0;
+    while (a < grid.size() || b < opts.snapshot_tau.size()) {
+      if (b == opts.snapshot_tau.size() || (a < grid.size() && grid[a] < opts.snapshot_tau[b])) {
+        stops.push_back({grid[a++], true, -1});
+      } else if (a < grid.size() && grid[a] == opts.snapshot_tau[b]) {
+        stops.push_back({grid[a++], true, static_cast<int>(b++)});
+      } else {
+        stops.push_back({opts.snapshot_tau[b], false, static_cast<int>(b)});
+        ++b;
+      }
+    }
+  }
+  const std::string ckpt = opts.dir.empty() ? std::string() : (std::filesystem::path(opts.dir) / "checkpoint.bin").string();
+
+  RunResult res;
+  DriverState d;
+  std::optional<Simulation> simo;
+  if (opts.resume) {
+    if (ckpt.empty()) throw InputError("--resume needs an output directory holding checkpoint.bin");
+    simo.emplace(decode_checkpoint(ckpt, params, opts, d));
+    if (simo->tau() > opts.tau_max)
+      throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", simo->tau()), opts.tau_max);
+    // Rows up to the checkpoint stay; the tau_max row of the run that wrote it is never in a checkpoint.
+    // The checkpoint was taken on the way to the first stop at or after its tau (see docs/sim.md).
+    d.next_stop = 0;
+    while (d.next_stop < stops.size() && stops[d.next_stop].tau < simo->tau()) ++d.next_stop;
+    std::size_t nrows = 0;
+    for (std::size_t k = 0; k < d.next_stop; ++k) nrows += stops[k].row ? 1 : 0;
+    if (nrows != d.rows.size()) throw InputError(fmt::format("checkpoint '{}' does not match this time grid", ckpt));
+    res.resumed = true;
+    res.resumed_from_tau = simo->tau();
+  } else {
+    simo.emplace(params);
+    simo->equilibrate();
+  }
+  Simulation& sim = *simo;
+  if (opts.check) check_or_throw(sim);
+  d.rows.reserve(grid.size());
+
+  using clock = std::chrono::steady_clock;
+  auto last_ckpt = clock::now();
+  const double lmax = std::log1p(opts.tau_max);
+  for (std::size_t k = d.next_stop; k < stops.size(); ++k) {
+    const StopPoint& sp = stops[k];
+    for (;;) {
+      const Simulation::Stop why = sim.advance(sp.tau);
+      if (why != Simulation::Stop::epoch) break;
+      if (opts.check) check_or_throw(sim);
+      if (progress) progress(std::log1p(sim.tau()) / lmax);
+      if (opts.checkpoints && !ckpt.empty() &&
+          std::chrono::duration<double>(clock::now() - last_ckpt).count() >= opts.checkpoint_seconds) {
+        d.next_stop = k;
+        detail::write_file_atomically(ckpt, encode_checkpoint(params, opts, d, sim));
+        last_ckpt = clock::now();
+      }
+    }
+    const Observables o = sim.observe();
+    if (sp.row) d.rows.push_back({sp.tau, o.T_tr, o.T_rot, o.collisions_per_particle});
+    if (sp.snap >= 0 && !opts.dir.empty()) {
+      Snapshot s;
+      s.N = params.N;
+      s.tau = sp.tau;
+      s.scale = sim.scale();
+      s.T_tr = o.T_tr;
+      s.T_rot = o.T_rot;
+      s.q = params.material.q;
+      s.seed = params.seed;
+      s.stream = params.stream;
+      s.collisions = sim.collisions();
+      sim.velocities(s.v, s.w);
+      const std::string f =
+          (std::filesystem::path(opts.dir) / snapshot_name(static_cast<std::size_t>(sp.snap), sp.tau)).string();
+      write_snapshot(f, s);
+      res.snapshots.push_back(f);
+    }
+  }
+  if (opts.check) check_or_throw(sim);
+  if (progress) progress(1.0);
+  res.rows = std::move(d.rows);
+  res.collisions = sim.collisions();
+  res.tc_elastic = sim.tc_elastic_collisions();
+  return res;
+}
+
+std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads,
+                                    const Progress& progress) {
+  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
+  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+  validate(params);
+  validate(opts);
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  const int nt = std::min(replicas, threads == 0 ? hw : threads);
+  std::vector<RunResult> results(static_cast<std::size_t>(replicas));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(replicas));
+  std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
+  std::mutex mtx;
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const int k = next.fetch_add(1);
+      if (k >= replicas) return;
+      Params p = params;
+      p.stream = params.stream + static_cast<std::uint64_t>(k);
+      RunOptions o = opts;
+      if (replicas > 1 && !opts.dir.empty()) {
+        o.dir = (std::filesystem::path(opts.dir) / fmt::format("replica_{:03d}", k)).string();
+        std::error_code ec;
+        std::filesystem::create_directories(o.dir, ec);
+        if (ec) {
+          errors[static_cast<std::size_t>(k)] =
+              std::make_exception_ptr(InputError(fmt::format("cannot create directory '{}'", o.dir)));
+          continue;
+        }
+      }
+      try {
+        results[static_cast<std::size_t>(k)] = run(p, o, [&](double f) {
+          if (!progress) return;
+          std::lock_guard<std::mutex> lock(mtx);
+          frac[static_cast<std::size_t>(k)] = f;
+          double s = 0;
+          for (double x : frac) s += x;
+          progress(s / replicas);
+        });
+      } catch (...) {
+        errors[static_cast<std::size_t>(k)] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return results;
+}
+
+std::vector<std::vector<double>> replica_means(const std::vector<RunResult>& r) {
+  std::vector<std::vector<double>> out;
+  if (r.empty()) return out;
+  const std::size_t M = r.size(), rows = r[0].rows.size();
+  for (std::size_t i = 0; i < rows; ++i) {
+    double m[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
+    for (const auto& rr : r) {
+      const Row& x = rr.rows.at(i);
+      m[0] += x.T;
+      m[1] += x.R;
+      m[2] += x.collisions_per_particle;
+    }
+    for (double& x : m) x /= static_cast<double>(M);
+    for (const auto& rr : r) {
+      const Row& x = rr.rows[i];
+      const double d[3] = {x.T - m[0], x.R - m[1], x.collisions_per_particle - m[2]};
+      for (int c = 0; c < 3; ++c) s2[c] += d[c] * d[c];
+    }
+    // Standard error of the mean: sample standard deviation / sqrt(M); 0 for a single replica.
+    double se[3];
+    for (int c = 0; c < 3; ++c) se[c] = M > 1 ? std::sqrt(s2[c] / static_cast<double>(M - 1) / static_cast<double>(M)) : 0.0;
+    out.push_back({r[0].rows[i].tau, m[0], se[0], m[1], se[1], m[2], se[2]});
+  }
+  return out;
+}
+
+}  // namespace roughcool::sim

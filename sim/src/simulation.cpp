@@ -1,0 +1,759 @@
+// The event-driven engine. Literate description: docs/sim.md.
+//
+// Scheme (Lubachevsky 1991; Rapaport's cell crossings; one event per particle):
+//  * every particle i carries its own clock t_i ("lazy" or delayed update: positions are advanced only when i
+//    takes part in an event), a collision counter, its cell and ONE queue entry: the earlier of its best
+//    predicted collision (partner j, j's counter at prediction time) and its next cell-boundary crossing;
+//  * a collision event is stale if the partner's counter changed since the prediction: it is dropped and i is
+//    re-predicted; i's own entry is re-predicted whenever i collides, so its own counter needs no check;
+//  * after a crossing only the 9 newly adjacent cells are searched when the stored collision is still valid;
+//  * every `epoch` collisions per particle all particles are synchronised; there the velocities are rescaled
+//    (free cooling), invariants and the collapse criterion are checked, cell lists and the queue are rebuilt in
+//    index order, and checkpoints may be taken: everything after a synchronisation point is a function of the
+//    state saved there, which is what makes resumed runs bit-identical.
+#include "roughcool/sim/simulation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <stdexcept>
+
+#include "event_queue.hpp"
+#include "roughcool/theory/random.hpp"
+
+namespace roughcool::sim {
+
+double max_lattice_phi(std::size_t N) {
+  // Simple-cubic lattice of n^3 >= N sites, spacing L/n must exceed the diameter by a small margin (1e-3)
+  // so that the start has no contacts: phi = N (pi/6) / L^3 with L = n (1 + 1e-3).
+  std::size_t n = 1;
+  while (n * n * n < N) ++n;
+  const double L = static_cast<double>(n) * (1.0 + 1e-3);
+  return static_cast<double>(N) * std::numbers::pi / 6.0 / (L * L * L);
+}
+
+static double box_length_of(std::size_t N, double phi) {
+  return std::cbrt(static_cast<double>(N) * std::numbers::pi / (6.0 * phi));
+}
+
+void validate(const Params& p) {
+  if (p.N < 2) throw InvalidParameter("N", "an integer >= 2", static_cast<double>(p.N));
+  if (p.N > (std::size_t{1} << 30)) throw InvalidParameter("N", "an integer <= 2^30", static_cast<double>(p.N));
+  if (!(p.phi > 0.0)) throw InvalidParameter("phi", "(0, lattice limit]", p.phi);
+  const double pmax = max_lattice_phi(p.N);
+  if (!(p.phi <= pmax))
+    throw InvalidParameter("phi", fmt::format("(0, {:.6g}] (simple-cubic lattice start with N = {})", pmax, p.N),
+                           p.phi);
+  // Cell lists need at least 3 cells of width >= 1 per side, so that the 27 neighbour cells are distinct.
+  if (box_length_of(p.N, p.phi) < 3.0)
+    throw InvalidParameter("N", fmt::format("large enough for a box of side >= 3 diameters at phi = {}", p.phi),
+                           static_cast<double>(p.N));
+  validate(p.material);
+  if (!(p.cohesion.kappa >= 0.0 && std::isfinite(p.cohesion.kappa)))
+    throw InvalidParameter("cohesion", "[0, inf)", p.cohesion.kappa);
+  if (!(p.tc >= 0.0 && std::isfinite(p.tc))) throw InvalidParameter("tc", "[0, inf)", p.tc);
+  if (!(p.equilibration >= 0.0 && std::isfinite(p.equilibration)))
+    throw InvalidParameter("equilibration", "[0, inf) collisions per particle", p.equilibration);
+  if (!(p.epoch >= 1.0 && std::isfinite(p.epoch)))
+    throw InvalidParameter("epoch", "[1, inf) collisions per particle", p.epoch);
+  if (!(p.collapse_ratio > 1.0)) throw InvalidParameter("collapse_ratio", "(1, inf]", p.collapse_ratio);
+}
+
+double collision_nu(double phi) {
+  const double n = phi * 6.0 / std::numbers::pi;  // number density, a = 1
+  return 16.0 / 3.0 * std::sqrt(std::numbers::pi) * n * carnahan_starling_g(phi);
+}
+
+namespace detail {
+
+namespace {
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// Hot per-particle data, one cache line: read for every candidate pair.
+struct alignas(64) Body {
+  double r[3];
+  double v[3];
+  double t;             // local clock: r is the position at time t
+  std::uint32_t count;  // collisions so far (stale-event detection)
+  std::int32_t cell;
+};
+static_assert(sizeof(Body) == 64);
+
+// The particle's pending event: best collision and next crossing.
+struct Slot {
+  double coll_t;
+  double cross_t;
+  std::int32_t partner;   // -1: none
+  std::uint32_t pcount;   // partner's counter at prediction
+  std::int16_t cc[3];     // cell coordinates
+  std::int8_t cross_dim;
+  std::int8_t cross_dir;
+};
+static_assert(sizeof(Slot) == 32);
+
+template <class T>
+void put(std::string& s, const T& x) {
+  s.append(reinterpret_cast<const char*>(&x), sizeof(T));
+}
+template <class T>
+void put_vec(std::string& s, const std::vector<T>& v) {
+  put<std::uint64_t>(s, v.size());
+  s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+template <class T>
+T get(const std::string& s, std::size_t& pos) {
+  if (pos + sizeof(T) > s.size()) throw InputError("checkpoint is truncated");
+  T x;
+  std::memcpy(&x, s.data() + pos, sizeof(T));
+  pos += sizeof(T);
+  return x;
+}
+template <class T>
+void get_vec(const std::string& s, std::size_t& pos, std::vector<T>& v, std::size_t expect) {
+  const auto n = get<std::uint64_t>(s, pos);
+  if (n != expect || pos + n * sizeof(T) > s.size()) throw InputError("checkpoint is truncated or inconsistent");
+  v.resize(n);
+  std::memcpy(v.data(), s.data() + pos, n * sizeof(T));
+  pos += n * sizeof(T);
+}
+}  // namespace
+
+class Engine {
+ public:
+  explicit Engine(const Params& p)
+      : p_(p), elastic_(CollisionRule::elastic_smooth(p.material.q)), rule_(elastic_) {
+    validate(p_);
+    N_ = p_.N;
+    L_ = box_length_of(N_, p_.phi);
+    halfL_ = 0.5 * L_;
+    nc_ = static_cast<int>(std::floor(L_));  // cell width L/nc >= 1 = diameter
+    if (nc_ > 30000) nc_ = 30000;           // int16 cell coordinates
+    cw_ = L_ / nc_;
+    nu_ = collision_nu(p_.phi);
+    inertia_ = p_.material.q / 4.0;
+    // Collisions per particle count both partners: n collisions per particle = n N / 2 collisions.
+    epoch_len_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(0.5 * p_.epoch * static_cast<double>(N_))));
+    body_.resize(N_);
+    w_.resize(N_);
+    slot_.resize(N_);
+    cnext_.resize(N_);
+    cprev_.resize(N_);
+    if (p_.tc > 0) tau_last_.assign(N_, -inf);
+    lattice_start();
+    sync_point();
+  }
+
+  // ---------------------------------------------------------------- setup
+  void lattice_start() {
+    std::size_t n = 1;
+    while (n * n * n < N_) ++n;
+    const double s = L_ / static_cast<double>(n);
+    RandomStream rng(p_.seed, p_.stream);
+    double vm[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < N_; ++i) {
+      const std::size_t ix = i % n, iy = (i / n) % n, iz = i / (n * n);
+      Body& b = body_[i];
+      b.r[0] = (static_cast<double>(ix) + 0.5) * s;
+      b.r[1] = (static_cast<double>(iy) + 0.5) * s;
+      b.r[2] = (static_cast<double>(iz) + 0.5) * s;
+      for (int d = 0; d < 3; ++d) {
+        b.v[d] = rng.normal();
+        vm[d] += b.v[d];
+      }
+      b.t = 0;
+      b.count = 0;
+      w_[i] = {0, 0, 0};  // zero spin: R(0) = 0
+    }
+    // Zero total momentum, then T_tr = 1 exactly.
+    double sum2 = 0;
+    for (auto& b : body_)
+      for (int d = 0; d < 3; ++d) {
+        b.v[d] -= vm[d] / static_cast<double>(N_);
+        sum2 += b.v[d] * b.v[d];
+      }
+    const double f = std::sqrt(3.0 * static_cast<double>(N_) / sum2);
+    for (auto& b : body_)
+      for (double& x : b.v) x *= f;
+    for (std::size_t i = 0; i < N_; ++i)
+      for (int d = 0; d < 3; ++d) {
+        int c = static_cast<int>(std::floor(body_[i].r[d] / cw_));
+        slot_[i].cc[d] = static_cast<std::int16_t>(std::clamp(c, 0, nc_ - 1));
+      }
+    E_ref_ = kinetic_energy_sim();
+  }
+
+  // ---------------------------------------------------------------- geometry helpers
+  int cell_index(const std::int16_t cc[3]) const { return (cc[2] * nc_ + cc[1]) * nc_ + cc[0]; }
+  int wrap(int c) const { return c < 0 ? c + nc_ : (c >= nc_ ? c - nc_ : c); }
+  double min_image(double d) const { return d > halfL_ ? d - L_ : (d < -halfL_ ? d + L_ : d); }
+
+  void cell_insert(std::int32_t i, int c) {
+    body_[i].cell = c;
+    cprev_[i] = -1;
+    cnext_[i] = head_[c];
+    if (head_[c] >= 0) cprev_[head_[c]] = i;
+    head_[c] = i;
+  }
+  void cell_remove(std::int32_t i) {
+    const int c = body_[i].cell;
+    if (cprev_[i] >= 0)
+      cnext_[cprev_[i]] = cnext_[i];
+    else
+      head_[c] = cnext_[i];
+    if (cnext_[i] >= 0) cprev_[cnext_[i]] = cprev_[i];
+  }
+
+  // ---------------------------------------------------------------- prediction (const)
+  // Time from now (t_now_) until i and j touch, or inf. Stable root: dt = dd / (-b + sqrt(b^2 - v^2 dd)).
+  // Overlapping and approaching pairs (dd <= 0, b < 0) collide at once.
+  double predict_pair(std::int32_t i, std::int32_t j) const {
+    const Body& a = body_[i];
+    const Body& b = body_[j];
+    const double ta = t_now_ - a.t, tb = t_now_ - b.t;
+    double dr[3], dv[3];
+    for (int d = 0; d < 3; ++d) {
+      dr[d] = min_image((a.r[d] + a.v[d] * ta) - (b.r[d] + b.v[d] * tb));
+      dv[d] = a.v[d] - b.v[d];
+    }
+    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
+    if (bb >= 0) return inf;
+    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
+    if (dd <= 0) return 0.0;
+    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+    const double disc = bb * bb - vv * dd;
+    if (disc < 0) return inf;
+    return dd / (-bb + std::sqrt(disc));
+  }
+
+  // Next crossing of a face of i's cell: absolute time, dimension and direction.
+  void predict_crossing(std::int32_t i) {
+    const Body& b = body_[i];
+    Slot& s = slot_[i];
+    double best = inf;
+    int bd = 0, dir = 1;
+    const double dt = t_now_ - b.t;
+    for (int d = 0; d < 3; ++d) {
+      const double v = b.v[d];
+      if (v == 0) continue;
+      const double x = b.r[d] + b.v[d] * dt;
+      const double wall = (v > 0 ? s.cc[d] + 1 : s.cc[d]) * cw_;
+      const double tt = (wall - x) / v;
+      if (tt < best) {
+        best = tt;
+        bd = d;
+        dir = v > 0 ? 1 : -1;
+      }
+    }
+    s.cross_t = t_now_ + std::max(best, 0.0);
+    s.cross_dim = static_cast<std::int8_t>(bd);
+    s.cross_dir = static_cast<std::int8_t>(dir);
+  }
+
+  // Best collision of i with the members of cell c (improves slot_[i]).
+  void scan_cell(std::int32_t i, int c, double& best, std::int32_t& partner) const {
+    for (std::int32_t j = head_[c]; j >= 0; j = cnext_[j]) {
+      if (j == i) continue;
+      const double dt = predict_pair(i, j);
+      if (dt < best) {
+        best = dt;
+        partner = j;
+      }
+    }
+  }
+
+  void predict_collisions_full(std::int32_t i) {
+    const std::int16_t* cc = slot_[i].cc;
+    double best = inf;
+    std::int32_t partner = -1;
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = wrap(cc[2] + dz);
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = wrap(cc[1] + dy);
+        const int base = (z * nc_ + y) * nc_;
+        for (int dx = -1; dx <= 1; ++dx) scan_cell(i, base + wrap(cc[0] + dx), best, partner);
+      }
+    }
+    set_collision(i, best, partner);
+  }
+
+  // After a crossing in dimension d, direction dir: only the slab of 9 cells ahead is new.
+  void predict_collisions_slab(std::int32_t i, int d, int dir) {
+    Slot& s = slot_[i];
+    double best = s.coll_t - t_now_;
+    std::int32_t partner = s.partner;
+    int c[3];
+    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
+    c[d] = wrap(s.cc[d] + dir);
+    for (int o1 = -1; o1 <= 1; ++o1) {
+      c[e1] = wrap(s.cc[e1] + o1);
+      for (int o2 = -1; o2 <= 1; ++o2) {
+        c[e2] = wrap(s.cc[e2] + o2);
+        scan_cell(i, (c[2] * nc_ + c[1]) * nc_ + c[0], best, partner);
+      }
+    }
+    set_collision(i, best, partner);
+  }
+
+  void set_collision(std::int32_t i, double dt, std::int32_t partner) {
+    Slot& s = slot_[i];
+    s.coll_t = partner >= 0 ? t_now_ + dt : inf;
+    s.partner = partner;
+    s.pcount = partner >= 0 ? body_[partner].count : 0;
+  }
+
+  void schedule(std::int32_t i) { queue_.update(i, std::min(slot_[i].coll_t, slot_[i].cross_t)); }
+
+  // ---------------------------------------------------------------- applying events (mutating)
+  void move_to_now(Body& b) {
+    const double dt = t_now_ - b.t;
+    for (int d = 0; d < 3; ++d) b.r[d] += b.v[d] * dt;
+    b.t = t_now_;
+  }
+
+  void collide(std::int32_t i, std::int32_t j) {
+    Body& a = body_[i];
+    Body& b = body_[j];
+    move_to_now(a);
+    move_to_now(b);
+    Vec3 n;
+    for (int d = 0; d < 3; ++d) n[d] = min_image(a.r[d] - b.r[d]);
+    n.normalize();
+    PairState ps{Vec3(a.v[0], a.v[1], a.v[2]), Vec3(b.v[0], b.v[1], b.v[2]), Vec3(w_[i][0], w_[i][1], w_[i][2]),
+                 Vec3(w_[j][0], w_[j][1], w_[j][2])};
+    const CollisionRule* rule = &rule_;
+    if (!tau_last_.empty()) {
+      // t_c model: a sphere that collided less than t_c ago collides elastically (eps = 1, beta = -1).
+      const double tau = tau_now();
+      if (tau - tau_last_[i] < p_.tc || tau - tau_last_[j] < p_.tc) {
+        rule = &elastic_;
+        ++tc_elastic_;
+      }
+      tau_last_[i] = tau_last_[j] = tau;
+    }
+    const CollisionOutcome out = rule->apply(ps, n, 1.0);
+    for (int d = 0; d < 3; ++d) {
+      a.v[d] = ps.v1[d];
+      b.v[d] = ps.v2[d];
+      w_[i][d] = ps.w1[d];
+      w_[j][d] = ps.w2[d];
+    }
+    E_book_ += out.energy_change;
+    ++a.count;
+    ++b.count;
+    ++collisions_;
+    ++epoch_collisions_;
+  }
+
+  void cross(std::int32_t i) {
+    Body& b = body_[i];
+    Slot& s = slot_[i];
+    move_to_now(b);
+    const int d = s.cross_dim, dir = s.cross_dir;
+    int c = s.cc[d] + dir;
+    if (c == nc_) {
+      c = 0;
+      b.r[d] -= L_;
+    } else if (c < 0) {
+      c = nc_ - 1;
+      b.r[d] += L_;
+    }
+    s.cc[d] = static_cast<std::int16_t>(c);
+    cell_remove(i);
+    cell_insert(i, cell_index(s.cc));
+    if (s.partner >= 0 && body_[s.partner].count != s.pcount)
+      predict_collisions_full(i);
+    else
+      predict_collisions_slab(i, d, dir);
+    predict_crossing(i);
+    schedule(i);
+  }
+
+  // ---------------------------------------------------------------- synchronisation points
+  // Brings every particle to t_now_, restarts the engine clock at 0, rebuilds cells and queue in index order.
+  void sync_point() {
+    for (auto& b : body_) {
+      move_to_now(b);
+      b.t = 0;
+    }
+    tphys0_ += t_now_ * S_;
+    t_now_ = 0;
+    epoch_collisions_ = 0;
+    at_sync_ = true;
+    rebuild();
+  }
+
+  void rebuild() {
+    head_.assign(static_cast<std::size_t>(nc_) * nc_ * nc_, -1);
+    // Insert in reverse index order so every cell list runs in increasing index order.
+    for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), cell_index(slot_[k].cc));
+    for (std::size_t i = 0; i < N_; ++i) {
+      predict_collisions_full(static_cast<std::int32_t>(i));
+      predict_crossing(static_cast<std::int32_t>(i));
+    }
+    // Bucket width: about 2.5 events per bucket near "now" (event density ~ N / mean lead time).
+    double sum = 0;
+    std::size_t cnt = 0;
+    for (const auto& s : slot_) {
+      const double t = std::min(s.coll_t, s.cross_t);
+      if (std::isfinite(t)) {
+        sum += t;
+        ++cnt;
+      }
+    }
+    std::size_t nb = 1;
+    while (nb < N_) nb <<= 1;
+    const double mean = cnt ? sum / static_cast<double>(cnt) : 1.0;
+    queue_.reset(N_, p_.queue == QueueKind::binary_heap, 0.0, 2.5 * mean / static_cast<double>(nb));
+    for (std::size_t i = 0; i < N_; ++i) schedule(static_cast<std::int32_t>(i));
+  }
+
+  // Work done at each synchronisation point after `epoch` collisions per particle.
+  void epoch_boundary() {
+    const double t_epoch = t_now_ * S_;  // physical duration of the epoch
+    const double rate_ratio =
+        t_epoch > 0 ? (2.0 * static_cast<double>(epoch_collisions_) / static_cast<double>(N_)) /
+                          (t_epoch * 0.75 * nu_ * std::sqrt(T_tr_epoch_))
+                    : inf;
+    for (auto& b : body_) move_to_now(b);
+    check_epoch_energy();
+    if (rate_ratio > p_.collapse_ratio) {
+      throw CollapseDetected(fmt::format(
+          "inelastic collapse: {} collisions per particle in a time in which Enskog predicts {:.3g} "
+          "(ratio {:.3g} > {}) at tau = {:.6g}; use the t_c model (--tc) or a larger eps",
+          p_.epoch, p_.epoch / rate_ratio, rate_ratio, p_.collapse_ratio, tau_now()));
+    }
+    if (switched_) {
+      // Free cooling: hard spheres are scale invariant, so velocities and angular velocities are multiplied by s
+      // whenever the energy left its reference band by a factor 4; S keeps the cumulative factor.
+      const double E = kinetic_energy_sim();
+      if (E > 0 && (E < 0.25 * E_ref_ || E > 4.0 * E_ref_)) rescale(std::sqrt(E_ref_ / E));
+    }
+    sync_point();
+    T_tr_epoch_ = temperature_tr_sim() / (S_ * S_);
+  }
+
+  void rescale(double s) {
+    for (std::size_t i = 0; i < N_; ++i) {
+      for (double& x : body_[i].v) x *= s;
+      for (double& x : w_[i]) x *= s;
+    }
+    S_ *= s;
+    E_book_ *= s * s;
+    update_rule();
+  }
+
+  // Cohesion kappa is given for physical velocities; with v_sim = S v_phys the rule needs kappa S^(6/5)
+  // (the Eq. (31) term kappa |g_n|^(-1/5) must scale like |g_n|).
+  void update_rule() {
+    if (!switched_) return;
+    Cohesion c = p_.cohesion;
+    c.kappa *= std::pow(S_, 1.2);
+    rule_ = CollisionRule(p_.material, c);
+  }
+
+  void check_epoch_energy() {
+    const double E = kinetic_energy_sim();
+    last_energy_error_ = E > 0 ? std::abs(E - E_book_) / E : 0.0;
+    E_book_ = E;
+  }
+
+  // ---------------------------------------------------------------- driving
+  Simulation::Stop advance(double tau_stop, std::uint64_t max_coll) {
+    std::uint64_t done = 0;
+    for (;;) {
+      if (done >= max_coll) return Simulation::Stop::collisions;
+      const std::int32_t i = queue_.top();
+      const double t_stop = (tau_stop / nu_ - tphys0_) / S_;
+      if (i < 0 || !(queue_.key(i) <= t_stop)) return Simulation::Stop::time;
+      at_sync_ = false;
+      Slot& s = slot_[i];
+      t_now_ = queue_.key(i);
+      if (s.coll_t <= s.cross_t) {
+        const std::int32_t j = s.partner;
+        if (body_[j].count != s.pcount) {  // stale: j collided since the prediction
+          predict_collisions_full(i);
+          schedule(i);
+          continue;
+        }
+        collide(i, j);
+        ++done;
+        predict_collisions_full(i);
+        predict_crossing(i);
+        predict_collisions_full(j);
+        predict_crossing(j);
+        schedule(i);
+        schedule(j);
+        if (epoch_collisions_ >= epoch_len_) {
+          epoch_boundary();
+          return Simulation::Stop::epoch;
+        }
+      } else {
+        cross(i);
+      }
+    }
+  }
+
+  void switch_material() {
+    for (auto& b : body_) move_to_now(b);
+    // T_tr(0) is measured here; velocities are rescaled so that T_tr(0) = 1 defines the physical units.
+    const double T = temperature_tr_sim();
+    const double s = 1.0 / std::sqrt(T);
+    for (std::size_t i = 0; i < N_; ++i) {
+      for (double& x : body_[i].v) x *= s;
+      for (double& x : w_[i]) x *= s;
+    }
+    S_ = 1.0;
+    tphys0_ = 0;
+    t_now_ = 0;
+    collisions_ = 0;
+    tc_elastic_ = 0;
+    switched_ = true;
+    if (!tau_last_.empty()) std::fill(tau_last_.begin(), tau_last_.end(), -inf);
+    update_rule();
+    E_ref_ = kinetic_energy_sim();
+    E_book_ = E_ref_;
+    sync_point();
+    T_tr_epoch_ = temperature_tr_sim();
+  }
+
+  void equilibrate() {
+    const std::uint64_t target =
+        static_cast<std::uint64_t>(std::llround(0.5 * p_.equilibration * static_cast<double>(N_)));
+    while (collisions_ < target) {
+      if (advance(inf, target - collisions_) == Simulation::Stop::time) break;  // no more events (cannot happen)
+    }
+    switch_material();
+  }
+
+  // ---------------------------------------------------------------- observation (const)
+  double tau_now() const { return nu_ * (tphys0_ + t_now_ * S_); }
+
+  double kinetic_energy_sim() const {
+    double et = 0, er = 0;
+    for (std::size_t i = 0; i < N_; ++i) {
+      const auto& v = body_[i].v;
+      et += v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      er += w_[i][0] * w_[i][0] + w_[i][1] * w_[i][1] + w_[i][2] * w_[i][2];
+    }
+    return 0.5 * et + 0.5 * inertia_ * er;
+  }
+
+  double temperature_tr_sim() const {
+    double m[3] = {0, 0, 0};
+    for (const auto& b : body_)
+      for (int d = 0; d < 3; ++d) m[d] += b.v[d];
+    double s = 0;
+    const double n = static_cast<double>(N_);
+    for (const auto& b : body_)
+      for (int d = 0; d < 3; ++d) {
+        const double x = b.v[d] - m[d] / n;
+        s += x * x;
+      }
+    return s / (3.0 * n);
+  }
+
+  Observables observe() const {
+    Observables o;
+    o.tau = tau_now();
+    const double n = static_cast<double>(N_);
+    double mw[3] = {0, 0, 0};
+    for (const auto& w : w_)
+      for (int d = 0; d < 3; ++d) mw[d] += w[d];
+    double sr = 0;
+    for (const auto& w : w_)
+      for (int d = 0; d < 3; ++d) {
+        const double x = w[d] - mw[d] / n;
+        sr += x * x;
+      }
+    const double S2 = S_ * S_;
+    o.T_tr = temperature_tr_sim() / S2;
+    o.T_rot = inertia_ * sr / (3.0 * n) / S2;
+    o.collisions_per_particle = 2.0 * static_cast<double>(collisions_) / n;  // each collision involves two
+    return o;
+  }
+
+  InvariantReport check_invariants() const {
+    InvariantReport r;
+    // Overlaps: all pairs in neighbouring cells at the current time.
+    double dmin2 = inf;
+    for (std::size_t i = 0; i < N_; ++i) {
+      const Slot& s = slot_[i];
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int c = (wrap(s.cc[2] + dz) * nc_ + wrap(s.cc[1] + dy)) * nc_ + wrap(s.cc[0] + dx);
+            for (std::int32_t j = head_[c]; j >= 0; j = cnext_[j]) {
+              if (j <= static_cast<std::int32_t>(i)) continue;
+              double d2 = 0;
+              for (int d = 0; d < 3; ++d) {
+                const double x = min_image((body_[i].r[d] + body_[i].v[d] * (t_now_ - body_[i].t)) -
+                                           (body_[j].r[d] + body_[j].v[d] * (t_now_ - body_[j].t)));
+                d2 += x * x;
+              }
+              dmin2 = std::min(dmin2, d2);
+            }
+          }
+    }
+    r.min_distance = std::sqrt(dmin2);
+    // Cell bookkeeping: every particle sits in the cell it is listed in (up to rounding at the faces).
+    for (std::size_t i = 0; i < N_; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        const double x = body_[i].r[d] + body_[i].v[d] * (t_now_ - body_[i].t);
+        const double lo = slot_[i].cc[d] * cw_, hi = lo + cw_;
+        if (x < lo - 1e-9 || x > hi + 1e-9) {
+          r.problems.push_back(fmt::format("particle {} outside its cell in dimension {}", i, d));
+          break;
+        }
+      }
+      if (r.problems.size() > 5) break;
+    }
+    if (r.min_distance < 1.0 - 1e-9)
+      r.problems.push_back(fmt::format("overlap: smallest centre distance {:.17g} < 1", r.min_distance));
+    double P[3] = {0, 0, 0};
+    for (const auto& b : body_)
+      for (int d = 0; d < 3; ++d) P[d] += b.v[d];
+    const double E = kinetic_energy_sim();
+    r.momentum = std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / std::sqrt(static_cast<double>(N_) * 2.0 * E);
+    if (r.momentum > 1e-12) r.problems.push_back(fmt::format("total momentum {:.3g} (relative) != 0", r.momentum));
+    r.energy_error = std::max(last_energy_error_, E > 0 ? std::abs(E - E_book_) / E : 0.0);
+    if (r.energy_error > 1e-9)
+      r.problems.push_back(fmt::format("energy bookkeeping off by {:.3g} (relative)", r.energy_error));
+    return r;
+  }
+
+  // ---------------------------------------------------------------- checkpoints
+  void save_state(std::string& s) const {
+    if (!at_sync_) throw std::logic_error("save_state: not at a synchronisation point");
+    put(s, S_);
+    put(s, tphys0_);
+    put(s, E_ref_);
+    put(s, E_book_);
+    put(s, T_tr_epoch_);
+    put(s, last_energy_error_);
+    put<std::uint64_t>(s, collisions_);
+    put<std::uint64_t>(s, tc_elastic_);
+    put<std::uint8_t>(s, switched_ ? 1 : 0);
+    put_vec(s, body_);
+    put_vec(s, w_);
+    std::vector<std::int16_t> cc(3 * N_);
+    for (std::size_t i = 0; i < N_; ++i)
+      for (int d = 0; d < 3; ++d) cc[3 * i + d] = slot_[i].cc[d];
+    put_vec(s, cc);
+    put_vec(s, tau_last_);
+  }
+
+  void load_state(const std::string& s, std::size_t& pos) {
+    S_ = get<double>(s, pos);
+    tphys0_ = get<double>(s, pos);
+    E_ref_ = get<double>(s, pos);
+    E_book_ = get<double>(s, pos);
+    T_tr_epoch_ = get<double>(s, pos);
+    last_energy_error_ = get<double>(s, pos);
+    collisions_ = get<std::uint64_t>(s, pos);
+    tc_elastic_ = get<std::uint64_t>(s, pos);
+    switched_ = get<std::uint8_t>(s, pos) != 0;
+    get_vec(s, pos, body_, N_);
+    get_vec(s, pos, w_, N_);
+    std::vector<std::int16_t> cc;
+    get_vec(s, pos, cc, 3 * N_);
+    for (std::size_t i = 0; i < N_; ++i)
+      for (int d = 0; d < 3; ++d) {
+        if (cc[3 * i + d] < 0 || cc[3 * i + d] >= nc_) throw InputError("checkpoint holds an invalid cell");
+        slot_[i].cc[d] = cc[3 * i + d];
+      }
+    get_vec(s, pos, tau_last_, p_.tc > 0 ? N_ : 0);
+    for (const auto& b : body_)
+      if (b.t != 0) throw InputError("checkpoint was not taken at a synchronisation point");
+    rule_ = elastic_;
+    update_rule();
+    t_now_ = 0;
+    epoch_collisions_ = 0;
+    at_sync_ = true;
+    rebuild();
+  }
+
+  std::size_t memory_bytes() const {
+    return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
+           (cnext_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + tau_last_.capacity() * 8 +
+           queue_.memory_bytes();
+  }
+
+  Params p_;
+  CollisionRule elastic_, rule_;
+  std::size_t N_ = 0;
+  double L_ = 0, halfL_ = 0, cw_ = 1, nu_ = 1, inertia_ = 0.1;
+  int nc_ = 3;
+  std::uint64_t epoch_len_ = 1, epoch_collisions_ = 0, collisions_ = 0, tc_elastic_ = 0;
+  double t_now_ = 0, tphys0_ = 0, S_ = 1;
+  double E_ref_ = 0, E_book_ = 0, T_tr_epoch_ = 1, last_energy_error_ = 0;
+  bool switched_ = false, at_sync_ = true;
+  std::vector<Body> body_;
+  std::vector<std::array<double, 3>> w_;
+  std::vector<Slot> slot_;
+  std::vector<std::int32_t> head_, cnext_, cprev_;
+  std::vector<double> tau_last_;
+  EventQueue queue_;
+};
+
+}  // namespace detail
+
+// ------------------------------------------------------------------ Simulation facade
+Simulation::Simulation(const Params& p) : e_(std::make_unique<detail::Engine>(p)) {}
+Simulation::Simulation(std::unique_ptr<detail::Engine> e) : e_(std::move(e)) {}
+Simulation::~Simulation() = default;
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+
+const Params& Simulation::params() const { return e_->p_; }
+void Simulation::equilibrate() { e_->equilibrate(); }
+void Simulation::switch_material() { e_->switch_material(); }
+bool Simulation::switched() const { return e_->switched_; }
+Simulation::Stop Simulation::advance(double tau_stop, std::uint64_t max_collisions) {
+  return e_->advance(tau_stop, max_collisions);
+}
+void Simulation::run_to_tau(double tau_stop) {
+  while (advance(tau_stop) == Stop::epoch) {
+  }
+}
+void Simulation::run_collisions(std::uint64_t n) {
+  const std::uint64_t target = collisions() + n;
+  while (collisions() < target)
+    if (advance(std::numeric_limits<double>::infinity(), target - collisions()) == Stop::time) break;
+}
+Observables Simulation::observe() const { return e_->observe(); }
+double Simulation::tau() const { return e_->tau_now(); }
+std::uint64_t Simulation::collisions() const { return e_->collisions_; }
+std::uint64_t Simulation::tc_elastic_collisions() const { return e_->tc_elastic_; }
+double Simulation::scale() const { return e_->S_; }
+double Simulation::box_length() const { return e_->L_; }
+double Simulation::energy() const { return e_->kinetic_energy_sim() / (e_->S_ * e_->S_); }
+Vec3 Simulation::momentum() const {
+  Vec3 P = Vec3::Zero();
+  for (const auto& b : e_->body_) P += Vec3(b.v[0], b.v[1], b.v[2]);
+  return P / e_->S_;
+}
+InvariantReport Simulation::check_invariants() const { return e_->check_invariants(); }
+void Simulation::velocities(std::vector<double>& v, std::vector<double>& w) const {
+  const std::size_t N = e_->N_;
+  v.resize(3 * N);
+  w.resize(3 * N);
+  for (std::size_t i = 0; i < N; ++i)
+    for (int d = 0; d < 3; ++d) {
+      v[3 * i + d] = e_->body_[i].v[d];
+      w[3 * i + d] = e_->w_[i][d];
+    }
+}
+void Simulation::save_state(std::string& out) const { e_->save_state(out); }
+Simulation Simulation::load_state(const Params& p, const std::string& in, std::size_t& pos) {
+  auto e = std::make_unique<detail::Engine>(p);
+  e->load_state(in, pos);
+  return Simulation(std::move(e));
+}
+bool Simulation::at_sync_point() const { return e_->at_sync_; }
+std::size_t Simulation::memory_bytes() const { return e_->memory_bytes(); }
+
+}  // namespace roughcool::sim
