@@ -55,9 +55,15 @@ int main(int argc, char** argv) {
           sim::Simulation s(p);
           s.equilibrate();
           const auto n = static_cast<std::uint64_t>(cpp * static_cast<double>(N) / 2);
+          const auto st0 = s.stats();
           const double t0 = cpu_seconds();
           s.run_collisions(n);
           const double t1 = cpu_seconds();
+          const auto st1 = s.stats();
+          if (r == 0 && std::getenv("BENCH_STATS"))
+            fmt::print("# per collision: stale {:.3f} crossings {:.3f} cells {:.2f} pair tests {:.2f}\n",
+                       double(st1.stale_events - st0.stale_events) / n, double(st1.crossings - st0.crossings) / n,
+                       double(st1.cells_scanned - st0.cells_scanned) / n, double(st1.pair_tests - st0.pair_tests) / n);
           rates.push_back(static_cast<double>(n) / (t1 - t0));
           bytes = s.memory_bytes();
         }

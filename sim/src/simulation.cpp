@@ -255,8 +255,10 @@ class Engine {
 
   // Best collision of i with the members of cell c (improves slot_[i]).
   void scan_cell(std::int32_t i, int c, double& best, std::int32_t& partner) const {
+    ++stats_cells_;
     for (std::int32_t j = head_[c]; j >= 0; j = cnext_[j]) {
       if (j == i) continue;
+      ++stats_pairs_;
       const double dt = predict_pair(i, j);
       if (dt < best) {
         best = dt;
@@ -375,6 +377,11 @@ class Engine {
   // ---------------------------------------------------------------- synchronisation points
   // Brings every particle to t_now_, restarts the engine clock at 0, rebuilds cells and queue in index order.
   void sync_point() {
+    synchronise();
+    rebuild();
+  }
+  // Moves everyone to t_now_ and restarts the engine clock at 0 (physical time is carried in tphys0_).
+  void synchronise() {
     for (auto& b : body_) {
       move_to_now(b);
       b.t = 0;
@@ -383,7 +390,6 @@ class Engine {
     t_now_ = 0;
     epoch_collisions_ = 0;
     at_sync_ = true;
-    rebuild();
   }
 
   void rebuild() {
@@ -418,13 +424,13 @@ class Engine {
         t_epoch > 0 ? (2.0 * static_cast<double>(epoch_collisions_) / static_cast<double>(N_)) /
                           (t_epoch * 0.75 * nu_ * std::sqrt(T_tr_epoch_))
                     : inf;
-    for (auto& b : body_) move_to_now(b);
+    synchronise();  // before any rescaling: the epoch's duration is converted with the old S
     check_epoch_energy();
     if (rate_ratio > p_.collapse_ratio) {
       throw CollapseDetected(fmt::format(
-          "inelastic collapse: {} collisions per particle in a time in which Enskog predicts {:.3g} "
-          "(ratio {:.3g} > {}) at tau = {:.6g}; use the t_c model (--tc) or a larger eps",
-          p_.epoch, p_.epoch / rate_ratio, rate_ratio, p_.collapse_ratio, tau_now()));
+          "inelastic collapse: the collision rate diverged ({} collisions per particle at {:.3g} times "
+          "Enskog's rate, limit {}) at tau = {:.6g}; use the t_c model (--tc) or a larger eps",
+          p_.epoch, rate_ratio, p_.collapse_ratio, tau_now()));
     }
     if (switched_) {
       // Free cooling: hard spheres are scale invariant, so velocities and angular velocities are multiplied by s
@@ -432,7 +438,7 @@ class Engine {
       const double E = kinetic_energy_sim();
       if (E > 0 && (E < 0.25 * E_ref_ || E > 4.0 * E_ref_)) rescale(std::sqrt(E_ref_ / E));
     }
-    sync_point();
+    rebuild();
     T_tr_epoch_ = temperature_tr_sim() / (S_ * S_);
   }
 
@@ -475,6 +481,7 @@ class Engine {
       if (s.coll_t <= s.cross_t) {
         const std::int32_t j = s.partner;
         if (body_[j].count != s.pcount) {  // stale: j collided since the prediction
+          ++stats_stale_;
           predict_collisions_full(i);
           schedule(i);
           continue;
@@ -492,6 +499,7 @@ class Engine {
           return Simulation::Stop::epoch;
         }
       } else {
+        ++stats_cross_;
         cross(i);
       }
     }
@@ -507,8 +515,6 @@ class Engine {
       for (double& x : w_[i]) x *= s;
     }
     S_ = 1.0;
-    tphys0_ = 0;
-    t_now_ = 0;
     collisions_ = 0;
     tc_elastic_ = 0;
     switched_ = true;
@@ -516,7 +522,8 @@ class Engine {
     update_rule();
     E_ref_ = kinetic_energy_sim();
     E_book_ = E_ref_;
-    sync_point();
+    sync_point();  // positions are already at t_now_; this restarts the clocks
+    tphys0_ = 0;   // tau = 0 at the switch
     T_tr_epoch_ = temperature_tr_sim();
   }
 
@@ -697,6 +704,7 @@ class Engine {
   std::vector<std::int32_t> head_, cnext_, cprev_;
   std::vector<double> tau_last_;
   EventQueue queue_;
+  mutable std::uint64_t stats_stale_ = 0, stats_cross_ = 0, stats_cells_ = 0, stats_pairs_ = 0;
 };
 
 }  // namespace detail
@@ -755,5 +763,8 @@ Simulation Simulation::load_state(const Params& p, const std::string& in, std::s
 }
 bool Simulation::at_sync_point() const { return e_->at_sync_; }
 std::size_t Simulation::memory_bytes() const { return e_->memory_bytes(); }
+EngineStats Simulation::stats() const {
+  return {e_->stats_stale_, e_->stats_cross_, e_->stats_cells_, e_->stats_pairs_};
+}
 
 }  // namespace roughcool::sim

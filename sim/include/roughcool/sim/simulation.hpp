@@ -74,6 +74,11 @@ class CollapseDetected : public SolverFailure {
   using SolverFailure::SolverFailure;
 };
 
+/// Work counters of the engine.
+struct EngineStats {
+  std::uint64_t stale_events = 0, crossings = 0, cells_scanned = 0, pair_tests = 0;
+};
+
 namespace detail {
 class Engine;
 }
@@ -133,6 +138,8 @@ class Simulation {
   bool at_sync_point() const;
   /// Heap memory held by the engine (for the bytes-per-particle figure).
   std::size_t memory_bytes() const;
+  /// Work counters since construction (for benchmarks and docs).
+  EngineStats stats() const;
 
  private:
   explicit Simulation(std::unique_ptr<detail::Engine> e);
