@@ -17,3 +17,8 @@ endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
 roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
+roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
+roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
+add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
+set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)

@@ -1,0 +1,58 @@
+# CLI tests of `roughcool sim`: restart identity byte for byte, replicas, bad input exits 2 without losing files.
+# Run as: cmake -DEXE=... -DWORK=... -P cli_sim.cmake
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common --N 500 --eps 0.8 --mu 0.5 --beta0 0.5 --equilibration 30 --epoch 5 --seed 3 --checkpoint-every 0)
+
+function(run_ok)
+  execute_process(COMMAND ${EXE} sim ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "roughcool sim ${ARGN} failed (${rc}): ${err}")
+  endif()
+endfunction()
+function(run_bad what)
+  execute_process(COMMAND ${EXE} sim ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" nl)
+  if(NOT rc EQUAL 2 OR NOT nl EQUAL -1 OR err STREQUAL "")
+    message(FATAL_ERROR "${what}: expected one line and exit 2, got ${rc}: '${err}'")
+  endif()
+endfunction()
+
+# Straight run to tau_b = 150 versus a run to tau_a = 30 resumed to tau_b.
+run_ok(${common} --tau-max 150 --out ${WORK}/straight)
+run_ok(${common} --tau-max 30 --out ${WORK}/resumed)
+run_ok(${common} --tau-max 150 --out ${WORK}/resumed --resume)
+file(SHA256 ${WORK}/straight/timeseries.csv h1)
+file(SHA256 ${WORK}/resumed/timeseries.csv h2)
+if(NOT h1 STREQUAL h2)
+  message(FATAL_ERROR "resumed time series differs from the uninterrupted one")
+endif()
+
+# Replicas: mean file with standard errors, identical whatever the thread count.
+run_ok(${common} --tau-max 10 --replicas 3 --threads 1 --out ${WORK}/rep1)
+run_ok(${common} --tau-max 10 --replicas 3 --threads 2 --out ${WORK}/rep2)
+file(SHA256 ${WORK}/rep1/timeseries.csv r1)
+file(SHA256 ${WORK}/rep2/timeseries.csv r2)
+file(STRINGS ${WORK}/rep1/timeseries.csv header REGEX "^tau,")
+if(NOT r1 STREQUAL r2 OR NOT header STREQUAL "tau,T,T_se,R,R_se,collisions_per_particle,collisions_per_particle_se")
+  message(FATAL_ERROR "replica means depend on the thread count or lack standard errors")
+endif()
+
+# Bad input: one line, exit 2.
+run_bad("N < 2" --N 1 --tau-max 1 --out ${WORK}/bad)
+run_bad("phi <= 0" --phi 0 --tau-max 1 --out ${WORK}/bad)
+run_bad("too dense" --phi 0.55 --tau-max 1 --out ${WORK}/bad)
+run_bad("tau_max <= 0" --tau-max 0 --out ${WORK}/bad)
+run_bad("tc < 0" --tc -1 --tau-max 1 --out ${WORK}/bad)
+run_bad("replicas < 1" --replicas 0 --tau-max 1 --out ${WORK}/bad)
+run_bad("unwritable directory" --tau-max 1 --out /proc/roughcool-cannot-write)
+run_bad("missing checkpoint" ${common} --tau-max 1 --out ${WORK}/empty --resume)
+# A corrupt checkpoint is refused and the files already written stay as they were.
+file(SHA256 ${WORK}/resumed/timeseries.csv before)
+execute_process(COMMAND sh -c "printf 'Z' | dd of='${WORK}/resumed/checkpoint.bin' bs=1 seek=200 conv=notrunc 2>/dev/null")
+run_bad("corrupt checkpoint" ${common} --tau-max 200 --out ${WORK}/resumed --resume)
+file(SHA256 ${WORK}/resumed/timeseries.csv after)
+if(NOT before STREQUAL after)
+  message(FATAL_ERROR "a failed resume changed the existing time series")
+endif()

@@ -1,0 +1,161 @@
+// The protocol driver: restart identity, replica determinism, checkpoint corruption, time grid, bad input.
+#include "roughcool/sim/run.hpp"
+
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "roughcool/sim/snapshot.hpp"
+
+using namespace roughcool;
+using namespace roughcool::sim;
+namespace fs = std::filesystem;
+
+namespace {
+Params small() {
+  Params p;
+  p.N = 600;
+  p.material = {0.8, 0.4, 0.3, -1.0, 0.4};
+  p.equilibration = 30;
+  p.epoch = 5;
+  p.seed = 42;
+  return p;
+}
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("roughcool_test_run_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+bool same_rows(const std::vector<Row>& a, const std::vector<Row>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Row)) == 0;
+}
+}  // namespace
+
+TEST_CASE("run: a run resumed from its checkpoint is bit-identical to an uninterrupted one") {
+  const Params p = small();
+  RunOptions o;
+  o.tau_max = 200;
+  o.checkpoint_seconds = 0;  // checkpoint at every synchronisation point
+  o.dir = fresh_dir("straight").string();
+  const RunResult straight = run(p, o);
+
+  RunOptions a = o;
+  a.dir = fresh_dir("resumed").string();
+  a.tau_max = 40;
+  const RunResult first = run(p, a);
+  REQUIRE(fs::exists(fs::path(a.dir) / "checkpoint.bin"));
+  RunOptions b = a;
+  b.tau_max = 200;
+  b.resume = true;
+  const RunResult second = run(p, b);
+  CHECK(second.resumed);
+  CHECK(second.resumed_from_tau > 10);
+  CHECK(second.resumed_from_tau < 40);
+  CHECK(same_rows(straight.rows, second.rows));
+  CHECK(straight.collisions == second.collisions);
+}
+
+TEST_CASE("run: replicas are independent of the thread count and have distinct streams") {
+  Params p = small();
+  p.N = 400;
+  RunOptions o;
+  o.tau_max = 20;
+  const auto one = run_replicas(p, o, 3, 1);
+  const auto two = run_replicas(p, o, 3, 2);
+  REQUIRE(one.size() == 3);
+  for (int k = 0; k < 3; ++k) CHECK(same_rows(one[k].rows, two[k].rows));
+  CHECK_FALSE(same_rows(one[0].rows, one[1].rows));
+  const auto m = replica_means(one);
+  REQUIRE(m.size() == one[0].rows.size());
+  const auto& last = m.back();
+  const double mean = (one[0].rows.back().T + one[1].rows.back().T + one[2].rows.back().T) / 3;
+  CHECK(last[1] == Approx(mean).epsilon(1e-14));
+  CHECK(last[2] > 0);
+}
+
+TEST_CASE("run: a corrupt, foreign or missing checkpoint is an InputError") {
+  const Params p = small();
+  RunOptions o;
+  o.tau_max = 30;
+  o.checkpoint_seconds = 0;
+  o.dir = fresh_dir("corrupt").string();
+  run(p, o);
+  const fs::path ck = fs::path(o.dir) / "checkpoint.bin";
+  std::string bytes;
+  {
+    std::ifstream in(ck, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  RunOptions r = o;
+  r.resume = true;
+  r.tau_max = 60;
+  SECTION("flipped byte: checksum") {
+    bytes[bytes.size() / 2] ^= 0x5a;
+    std::ofstream(ck, std::ios::binary) << bytes;
+    CHECK_THROWS_AS(run(p, r), InputError);
+  }
+  SECTION("truncated") {
+    std::ofstream(ck, std::ios::binary) << bytes.substr(0, bytes.size() - 100);
+    CHECK_THROWS_AS(run(p, r), InputError);
+  }
+  SECTION("different parameters") {
+    Params q = p;
+    q.material.eps = 0.7;
+    CHECK_THROWS_AS(run(q, r), InputError);
+  }
+  SECTION("missing") {
+    fs::remove(ck);
+    CHECK_THROWS_AS(run(p, r), InputError);
+  }
+}
+
+TEST_CASE("run: snapshots hold the state at the requested tau") {
+  const Params p = small();
+  RunOptions o;
+  o.tau_max = 10;
+  o.snapshot_tau = {0.5, 10};
+  o.dir = fresh_dir("snap").string();
+  const RunResult r = run(p, o);
+  REQUIRE(r.snapshots.size() == 2);
+  const Snapshot s = read_snapshot(r.snapshots[1]);
+  CHECK(s.N == p.N);
+  CHECK(s.tau == 10);
+  // Independent recomputation of T_tr and T_rot from the stored arrays (about the means, I = q/4).
+  double m[3] = {0, 0, 0}, mw[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < s.N; ++i)
+    for (int d = 0; d < 3; ++d) {
+      m[d] += s.v_phys(i, d) / s.N;
+      mw[d] += s.w_phys(i, d) / s.N;
+    }
+  double t = 0, tr = 0;
+  for (std::size_t i = 0; i < s.N; ++i)
+    for (int d = 0; d < 3; ++d) {
+      t += std::pow(s.v_phys(i, d) - m[d], 2);
+      tr += std::pow(s.w_phys(i, d) - mw[d], 2);
+    }
+  CHECK(t / (3.0 * s.N) == Approx(r.rows.back().T).epsilon(1e-12));
+  CHECK(0.1 * tr / (3.0 * s.N) == Approx(r.rows.back().R).epsilon(1e-12));
+}
+
+TEST_CASE("run: time grid and bad options") {
+  RunOptions o;
+  o.tau_max = 100;
+  o.points_per_decade = 2;
+  o.tau_first = 1;
+  const auto g = tau_grid(o);
+  REQUIRE(g.size() == 6);  // 0, 1, 3.16, 10, 31.6, 100
+  CHECK(g[0] == 0);
+  CHECK(g[3] == Approx(10));
+  CHECK(g.back() == 100);
+  o.tau_max = 0;
+  CHECK_THROWS_AS(validate(o), InvalidParameter);
+  o.tau_max = 10;
+  o.snapshot_tau = {5, 3};
+  CHECK_THROWS_AS(validate(o), InvalidParameter);
+  o.snapshot_tau = {20};
+  CHECK_THROWS_AS(validate(o), InvalidParameter);
+  o.snapshot_tau = {};
+  CHECK_THROWS_AS(run_replicas(small(), o, 0), InvalidParameter);
+}
