@@ -94,21 +94,24 @@ TEST_CASE("simulation: elastic perfectly rough spheres equipartition T_rot -> T_
 TEST_CASE("simulation: smooth inelastic spheres follow Haff's law before clustering") {
   // Haff: dT/dtau = -(1-eps^2)/4 T^(3/2)  =>  T = (1 + (1-eps^2) tau / 8)^(-2) (spec, Symbols and units).
   // Corrections: the non-Gaussian a2 of the homogeneous cooling state (van Noije & Ernst 1998, Granular Matter 1,
-  // 57: a2 ~ 0.01 at eps = 0.9) changes the rate by 3 a2/16 ~ 0.2%; N = 3250 fluctuations of T are ~1% and
-  // clustering sets in only beyond tau ~ 100 at eps = 0.9 in this box. Tolerance 3%.
+  // 57: |a2| < 0.01 at eps >= 0.9) changes the rate by 3 a2/16 < 0.2%; fluctuations of T for N = 3250 are ~1%.
+  // The shearing instability grows on a time scale ~ 1/(1-eps^2): eps = 0.95 keeps the gas homogeneous up to
+  // (1-eps^2) tau ~ 10 in this box (at eps = 0.9, tau = 60 the measured T already exceeds Haff by 3%: flow
+  // energy). Tolerance 2.5%. tau = 100 lies past the first velocity rescaling (T < 1/4).
   Params p;
   p.N = 3250;
-  p.material = {0.9, 0.0, 0.5, -1.0, 0.4};  // mu = 0: smooth
+  p.material = {0.95, 0.0, 0.5, -1.0, 0.4};  // mu = 0: smooth
   p.seed = 5;
   Simulation s(p);
   s.equilibrate();
-  for (double tau : {1.0, 3.0, 10.0, 30.0, 60.0}) {  // tau = 60 is past the first rescaling (T < 1/4)
+  for (double tau : {1.0, 3.0, 10.0, 30.0, 100.0}) {
     s.run_to_tau(tau);
-    const double haff = std::pow(1.0 + (1.0 - 0.81) * tau / 8.0, -2.0);
-    INFO("tau = " << tau);
-    CHECK(s.observe().T_tr == Approx(haff).epsilon(0.03));
+    const double haff = std::pow(1.0 + (1.0 - 0.95 * 0.95) * tau / 8.0, -2.0);
+    INFO("tau = " << tau << " T = " << s.observe().T_tr << " Haff " << haff);
+    CHECK(s.observe().T_tr == Approx(haff).epsilon(0.025));
     CHECK(s.observe().T_rot == 0.0);  // smooth spheres never spin up
   }
+  CHECK(s.scale() > 1.5);  // the rescaling was exercised
   const InvariantReport r = s.check_invariants();
   CHECK(r.ok());
 }

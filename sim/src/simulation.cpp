@@ -79,21 +79,24 @@ struct alignas(64) Body {
   double v[3];
   double t;             // local clock: r is the position at time t
   std::uint32_t count;  // collisions so far (stale-event detection)
-  std::int32_t cell;
+  std::int32_t cnext;   // next particle in the same cell (-1: end): the list walk touches only this line
 };
 static_assert(sizeof(Body) == 64);
 
-// The particle's pending event: best collision and next crossing.
+// The particle's pending events: best collision and the next crossing of each pair of cell faces. After a
+// crossing in dimension d the next one in d is exactly one cell width later, so no division is needed and the
+// other two stay valid.
 struct Slot {
   double coll_t;
-  double cross_t;
+  double xt[3];           // absolute times of the next face crossing per dimension (inf if v_d = 0)
   std::int32_t partner;   // -1: none
   std::uint32_t pcount;   // partner's counter at prediction
+  std::int32_t cell;
   std::int16_t cc[3];     // cell coordinates
-  std::int8_t cross_dim;
-  std::int8_t cross_dir;
+  double cross_t() const { return std::min(xt[0], std::min(xt[1], xt[2])); }
+  int cross_dim() const { return xt[0] <= xt[1] ? (xt[0] <= xt[2] ? 0 : 2) : (xt[1] <= xt[2] ? 1 : 2); }
 };
-static_assert(sizeof(Slot) == 32);
+static_assert(sizeof(Slot) == 56);
 
 template <class T>
 void put(std::string& s, const T& x) {
@@ -140,8 +143,9 @@ class Engine {
     body_.resize(N_);
     w_.resize(N_);
     slot_.resize(N_);
-    cnext_.resize(N_);
     cprev_.resize(N_);
+    id_.resize(N_);
+    for (std::size_t i = 0; i < N_; ++i) id_[i] = static_cast<std::int32_t>(i);
     if (p_.tc > 0) tau_last_.assign(N_, -inf);
     lattice_start();
     sync_point();
@@ -192,19 +196,20 @@ class Engine {
   double min_image(double d) const { return d > halfL_ ? d - L_ : (d < -halfL_ ? d + L_ : d); }
 
   void cell_insert(std::int32_t i, int c) {
-    body_[i].cell = c;
+    slot_[i].cell = c;
     cprev_[i] = -1;
-    cnext_[i] = head_[c];
+    body_[i].cnext = head_[c];
     if (head_[c] >= 0) cprev_[head_[c]] = i;
     head_[c] = i;
   }
   void cell_remove(std::int32_t i) {
-    const int c = body_[i].cell;
+    const int c = slot_[i].cell;
+    const std::int32_t nx = body_[i].cnext;
     if (cprev_[i] >= 0)
-      cnext_[cprev_[i]] = cnext_[i];
+      body_[cprev_[i]].cnext = nx;
     else
-      head_[c] = cnext_[i];
-    if (cnext_[i] >= 0) cprev_[cnext_[i]] = cprev_[i];
+      head_[c] = nx;
+    if (nx >= 0) cprev_[nx] = cprev_[i];
   }
 
   // ---------------------------------------------------------------- prediction (const)
@@ -229,34 +234,27 @@ class Engine {
     return dd / (-bb + std::sqrt(disc));
   }
 
-  // Next crossing of a face of i's cell: absolute time, dimension and direction.
+  // Next crossing of each pair of faces of i's cell (absolute times), from i's position at t_now_.
   void predict_crossing(std::int32_t i) {
     const Body& b = body_[i];
     Slot& s = slot_[i];
-    double best = inf;
-    int bd = 0, dir = 1;
     const double dt = t_now_ - b.t;
     for (int d = 0; d < 3; ++d) {
       const double v = b.v[d];
-      if (v == 0) continue;
-      const double x = b.r[d] + b.v[d] * dt;
-      const double wall = (v > 0 ? s.cc[d] + 1 : s.cc[d]) * cw_;
-      const double tt = (wall - x) / v;
-      if (tt < best) {
-        best = tt;
-        bd = d;
-        dir = v > 0 ? 1 : -1;
+      if (v == 0) {
+        s.xt[d] = inf;
+        continue;
       }
+      const double x = b.r[d] + v * dt;
+      const double wall = (v > 0 ? s.cc[d] + 1 : s.cc[d]) * cw_;
+      s.xt[d] = t_now_ + std::max((wall - x) / v, 0.0);
     }
-    s.cross_t = t_now_ + std::max(best, 0.0);
-    s.cross_dim = static_cast<std::int8_t>(bd);
-    s.cross_dir = static_cast<std::int8_t>(dir);
   }
 
   // Best collision of i with the members of cell c (improves slot_[i]).
   void scan_cell(std::int32_t i, int c, double& best, std::int32_t& partner) const {
     ++stats_cells_;
-    for (std::int32_t j = head_[c]; j >= 0; j = cnext_[j]) {
+    for (std::int32_t j = head_[c]; j >= 0; j = body_[j].cnext) {
       if (j == i) continue;
       ++stats_pairs_;
       const double dt = predict_pair(i, j);
@@ -307,7 +305,7 @@ class Engine {
     s.pcount = partner >= 0 ? body_[partner].count : 0;
   }
 
-  void schedule(std::int32_t i) { queue_.update(i, std::min(slot_[i].coll_t, slot_[i].cross_t)); }
+  void schedule(std::int32_t i) { queue_.update(i, std::min(slot_[i].coll_t, slot_[i].cross_t())); }
 
   // ---------------------------------------------------------------- applying events (mutating)
   void move_to_now(Body& b) {
@@ -354,7 +352,7 @@ class Engine {
     Body& b = body_[i];
     Slot& s = slot_[i];
     move_to_now(b);
-    const int d = s.cross_dim, dir = s.cross_dir;
+    const int d = s.cross_dim(), dir = b.v[d] > 0 ? 1 : -1;
     int c = s.cc[d] + dir;
     if (c == nc_) {
       c = 0;
@@ -370,7 +368,7 @@ class Engine {
       predict_collisions_full(i);
     else
       predict_collisions_slab(i, d, dir);
-    predict_crossing(i);
+    s.xt[d] = t_now_ + cw_ / std::abs(b.v[d]);  // the next face in d is one cell width away
     schedule(i);
   }
 
@@ -392,7 +390,35 @@ class Engine {
     at_sync_ = true;
   }
 
+  // Storage order follows the cells (stable counting sort), so that neighbours are close in memory; id_ keeps
+  // the original numbering for output. A sorted state sorts to itself, so a resumed run sees the same order.
+  void sort_by_cell() {
+    const std::size_t nc3 = static_cast<std::size_t>(nc_) * nc_ * nc_;
+    std::vector<std::uint32_t> start(nc3 + 1, 0);
+    for (std::size_t i = 0; i < N_; ++i) ++start[cell_index(slot_[i].cc) + 1];
+    for (std::size_t c = 0; c < nc3; ++c) start[c + 1] += start[c];
+    std::vector<std::uint32_t> dest(N_);
+    bool identity = true;
+    for (std::size_t i = 0; i < N_; ++i) {
+      dest[i] = start[cell_index(slot_[i].cc)]++;
+      identity = identity && dest[i] == i;
+    }
+    if (identity) return;
+    permute(body_, dest);
+    permute(w_, dest);
+    permute(slot_, dest);
+    permute(id_, dest);
+    if (!tau_last_.empty()) permute(tau_last_, dest);
+  }
+  template <class T>
+  static void permute(std::vector<T>& v, const std::vector<std::uint32_t>& dest) {
+    std::vector<T> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[dest[i]] = v[i];
+    v.swap(out);
+  }
+
   void rebuild() {
+    sort_by_cell();
     head_.assign(static_cast<std::size_t>(nc_) * nc_ * nc_, -1);
     // Insert in reverse index order so every cell list runs in increasing index order.
     for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), cell_index(slot_[k].cc));
@@ -404,7 +430,7 @@ class Engine {
     double sum = 0;
     std::size_t cnt = 0;
     for (const auto& s : slot_) {
-      const double t = std::min(s.coll_t, s.cross_t);
+      const double t = std::min(s.coll_t, s.cross_t());
       if (std::isfinite(t)) {
         sum += t;
         ++cnt;
@@ -478,7 +504,7 @@ class Engine {
       at_sync_ = false;
       Slot& s = slot_[i];
       t_now_ = queue_.key(i);
-      if (s.coll_t <= s.cross_t) {
+      if (s.coll_t <= s.cross_t()) {
         const std::int32_t j = s.partner;
         if (body_[j].count != s.pcount) {  // stale: j collided since the prediction
           ++stats_stale_;
@@ -593,7 +619,7 @@ class Engine {
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             const int c = (wrap(s.cc[2] + dz) * nc_ + wrap(s.cc[1] + dy)) * nc_ + wrap(s.cc[0] + dx);
-            for (std::int32_t j = head_[c]; j >= 0; j = cnext_[j]) {
+            for (std::int32_t j = head_[c]; j >= 0; j = body_[j].cnext) {
               if (j <= static_cast<std::int32_t>(i)) continue;
               double d2 = 0;
               for (int d = 0; d < 3; ++d) {
@@ -651,6 +677,7 @@ class Engine {
       for (int d = 0; d < 3; ++d) cc[3 * i + d] = slot_[i].cc[d];
     put_vec(s, cc);
     put_vec(s, tau_last_);
+    put_vec(s, id_);
   }
 
   void load_state(const std::string& s, std::size_t& pos) {
@@ -673,6 +700,14 @@ class Engine {
         slot_[i].cc[d] = cc[3 * i + d];
       }
     get_vec(s, pos, tau_last_, p_.tc > 0 ? N_ : 0);
+    get_vec(s, pos, id_, N_);
+    {
+      std::vector<char> seen(N_, 0);
+      for (auto k : id_) {
+        if (k < 0 || static_cast<std::size_t>(k) >= N_ || seen[k]) throw InputError("checkpoint holds invalid ids");
+        seen[k] = 1;
+      }
+    }
     for (const auto& b : body_)
       if (b.t != 0) throw InputError("checkpoint was not taken at a synchronisation point");
     rule_ = elastic_;
@@ -685,7 +720,7 @@ class Engine {
 
   std::size_t memory_bytes() const {
     return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
-           (cnext_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + tau_last_.capacity() * 8 +
+           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + tau_last_.capacity() * 8 +
            queue_.memory_bytes();
   }
 
@@ -701,7 +736,8 @@ class Engine {
   std::vector<Body> body_;
   std::vector<std::array<double, 3>> w_;
   std::vector<Slot> slot_;
-  std::vector<std::int32_t> head_, cnext_, cprev_;
+  std::vector<std::int32_t> head_, cprev_;
+  std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
   std::vector<double> tau_last_;
   EventQueue queue_;
   mutable std::uint64_t stats_stale_ = 0, stats_cross_ = 0, stats_cells_ = 0, stats_pairs_ = 0;
@@ -749,11 +785,13 @@ void Simulation::velocities(std::vector<double>& v, std::vector<double>& w) cons
   const std::size_t N = e_->N_;
   v.resize(3 * N);
   w.resize(3 * N);
-  for (std::size_t i = 0; i < N; ++i)
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t k = static_cast<std::size_t>(e_->id_[i]);  // original numbering
     for (int d = 0; d < 3; ++d) {
-      v[3 * i + d] = e_->body_[i].v[d];
-      w[3 * i + d] = e_->w_[i][d];
+      v[3 * k + d] = e_->body_[i].v[d];
+      w[3 * k + d] = e_->w_[i][d];
     }
+  }
 }
 void Simulation::save_state(std::string& out) const { e_->save_state(out); }
 Simulation Simulation::load_state(const Params& p, const std::string& in, std::size_t& pos) {
