@@ -97,14 +97,14 @@ TEST_CASE("simulation: smooth inelastic spheres follow Haff's law before cluster
   // 57: |a2| < 0.01 at eps >= 0.9) changes the rate by 3 a2/16 < 0.2%; fluctuations of T for N = 3250 are ~1%.
   // The shearing instability grows on a time scale ~ 1/(1-eps^2): eps = 0.95 keeps the gas homogeneous up to
   // (1-eps^2) tau ~ 10 in this box (at eps = 0.9, tau = 60 the measured T already exceeds Haff by 3%: flow
-  // energy). Tolerance 2.5%. tau = 100 lies past the first velocity rescaling (T < 1/4).
+  // energy). Tolerance 2.5%. tau = 150 lies past the first velocity rescaling (T < 1/4).
   Params p;
   p.N = 3250;
   p.material = {0.95, 0.0, 0.5, -1.0, 0.4};  // mu = 0: smooth
   p.seed = 5;
   Simulation s(p);
   s.equilibrate();
-  for (double tau : {1.0, 3.0, 10.0, 30.0, 100.0}) {
+  for (double tau : {1.0, 3.0, 10.0, 30.0, 100.0, 150.0}) {
     s.run_to_tau(tau);
     const double haff = std::pow(1.0 + (1.0 - 0.95 * 0.95) * tau / 8.0, -2.0);
     INFO("tau = " << tau << " T = " << s.observe().T_tr << " Haff " << haff);

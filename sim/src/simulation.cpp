@@ -197,6 +197,7 @@ class Engine {
 
   void cell_insert(std::int32_t i, int c) {
     slot_[i].cell = c;
+    occ_[static_cast<std::size_t>(c / nc_) * words_ + ((c % nc_) >> 6)] |= std::uint64_t{1} << ((c % nc_) & 63);
     cprev_[i] = -1;
     body_[i].cnext = head_[c];
     if (head_[c] >= 0) cprev_[head_[c]] = i;
@@ -210,6 +211,8 @@ class Engine {
     else
       head_[c] = nx;
     if (nx >= 0) cprev_[nx] = cprev_[i];
+    if (head_[c] < 0)
+      occ_[static_cast<std::size_t>(c / nc_) * words_ + ((c % nc_) >> 6)] &= ~(std::uint64_t{1} << ((c % nc_) & 63));
   }
 
   // ---------------------------------------------------------------- prediction (const)
@@ -251,13 +254,46 @@ class Engine {
     }
   }
 
-  // Best collision of i with the members of cell c (improves slot_[i]).
-  void scan_cell(std::int32_t i, int c, double& best, std::int32_t& partner) const {
+  // i's position at t_now_ and velocity, computed once per search.
+  struct Probe {
+    double r[3], v[3];
+    std::int32_t i;
+  };
+  Probe probe(std::int32_t i) const {
+    const Body& a = body_[i];
+    const double ta = t_now_ - a.t;
+    return {{a.r[0] + a.v[0] * ta, a.r[1] + a.v[1] * ta, a.r[2] + a.v[2] * ta}, {a.v[0], a.v[1], a.v[2]}, i};
+  }
+  // As predict_pair(), for a probe.
+  double predict_probe(const Probe& a, std::int32_t j) const {
+    const Body& b = body_[j];
+    const double tb = t_now_ - b.t;
+    double dr[3], dv[3];
+    for (int d = 0; d < 3; ++d) {
+      dr[d] = min_image(a.r[d] - (b.r[d] + b.v[d] * tb));
+      dv[d] = a.v[d] - b.v[d];
+    }
+    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
+    if (bb >= 0) return inf;
+    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
+    if (dd <= 0) return 0.0;
+    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+    const double disc = bb * bb - vv * dd;
+    if (disc < 0) return inf;
+    return dd / (-bb + std::sqrt(disc));
+  }
+
+  bool occupied(int x, int row) const { return (occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] >> (x & 63)) & 1u; }
+
+  // Best collision of the probe with the members of cell (x, row): the occupancy bitmap (one bit per cell, a
+  // few kB, stays in L1) avoids touching the list heads of the ~80% empty cells at phi = 0.1.
+  void scan_cell(const Probe& a, int x, int row, double& best, std::int32_t& partner) const {
+    if (!occupied(x, row)) return;
     ++stats_cells_;
-    for (std::int32_t j = head_[c]; j >= 0; j = body_[j].cnext) {
-      if (j == i) continue;
+    for (std::int32_t j = head_[row * nc_ + x]; j >= 0; j = body_[j].cnext) {
+      if (j == a.i) continue;
       ++stats_pairs_;
-      const double dt = predict_pair(i, j);
+      const double dt = predict_probe(a, j);
       if (dt < best) {
         best = dt;
         partner = j;
@@ -267,14 +303,17 @@ class Engine {
 
   void predict_collisions_full(std::int32_t i) {
     const std::int16_t* cc = slot_[i].cc;
+    const Probe a = probe(i);
     double best = inf;
     std::int32_t partner = -1;
+    const int x0 = wrap(cc[0] - 1), x1 = cc[0], x2 = wrap(cc[0] + 1);
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = wrap(cc[2] + dz);
       for (int dy = -1; dy <= 1; ++dy) {
-        const int y = wrap(cc[1] + dy);
-        const int base = (z * nc_ + y) * nc_;
-        for (int dx = -1; dx <= 1; ++dx) scan_cell(i, base + wrap(cc[0] + dx), best, partner);
+        const int row = z * nc_ + wrap(cc[1] + dy);
+        scan_cell(a, x0, row, best, partner);
+        scan_cell(a, x1, row, best, partner);
+        scan_cell(a, x2, row, best, partner);
       }
     }
     set_collision(i, best, partner);
@@ -283,6 +322,7 @@ class Engine {
   // After a crossing in dimension d, direction dir: only the slab of 9 cells ahead is new.
   void predict_collisions_slab(std::int32_t i, int d, int dir) {
     Slot& s = slot_[i];
+    const Probe a = probe(i);
     double best = s.coll_t - t_now_;
     std::int32_t partner = s.partner;
     int c[3];
@@ -292,7 +332,7 @@ class Engine {
       c[e1] = wrap(s.cc[e1] + o1);
       for (int o2 = -1; o2 <= 1; ++o2) {
         c[e2] = wrap(s.cc[e2] + o2);
-        scan_cell(i, (c[2] * nc_ + c[1]) * nc_ + c[0], best, partner);
+        scan_cell(a, c[0], c[2] * nc_ + c[1], best, partner);
       }
     }
     set_collision(i, best, partner);
@@ -420,6 +460,8 @@ class Engine {
   void rebuild() {
     sort_by_cell();
     head_.assign(static_cast<std::size_t>(nc_) * nc_ * nc_, -1);
+    words_ = (static_cast<std::size_t>(nc_) + 63) / 64;
+    occ_.assign(static_cast<std::size_t>(nc_) * nc_ * words_, 0);
     // Insert in reverse index order so every cell list runs in increasing index order.
     for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), cell_index(slot_[k].cc));
     for (std::size_t i = 0; i < N_; ++i) {
@@ -720,7 +762,7 @@ class Engine {
 
   std::size_t memory_bytes() const {
     return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
-           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + tau_last_.capacity() * 8 +
+           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + occ_.capacity() * 8 + tau_last_.capacity() * 8 +
            queue_.memory_bytes();
   }
 
@@ -737,6 +779,8 @@ class Engine {
   std::vector<std::array<double, 3>> w_;
   std::vector<Slot> slot_;
   std::vector<std::int32_t> head_, cprev_;
+  std::vector<std::uint64_t> occ_;  // occupancy bit per cell, rows of words_ words
+  std::size_t words_ = 1;
   std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
   std::vector<double> tau_last_;
   EventQueue queue_;
