@@ -10,3 +10,6 @@ roughcool_add_bench(bench_cooling roughcool::theory)
 add_executable(bench_phase bench_phase.cpp)
 target_link_libraries(bench_phase PRIVATE roughcool::theory)
 target_compile_features(bench_phase PRIVATE cxx_std_20)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE roughcool::sim fmt::fmt)

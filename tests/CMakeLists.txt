@@ -85,3 +85,10 @@ add_test(NAME "cli: fig6 inf marker" COMMAND roughcool fig6 --points 3)
 set_tests_properties("cli: fig6 inf marker" PROPERTIES PASS_REGULAR_EXPRESSION "\n0,inf," FAIL_REGULAR_EXPRESSION "nan")
 add_test(NAME "cli: fig5" COMMAND roughcool fig5 --points 5)
 set_tests_properties("cli: fig5" PROPERTIES PASS_REGULAR_EXPRESSION "x,g\\(mu=" FAIL_REGULAR_EXPRESSION "nan")
+
+roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
+roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
+roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
+add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
+set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
