@@ -17,3 +17,4 @@ endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
 roughcool_add_test(test_hcs_quadrature SOURCES test_hcs_quadrature.cpp LIBS roughcool::theory)
+roughcool_add_test(test_hcs_rates SOURCES test_hcs_rates.cpp LIBS roughcool::theory)
