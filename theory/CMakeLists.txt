@@ -6,6 +6,7 @@ add_library(roughcool_theory
   src/collision.cpp
   src/hcs_rates.cpp
   src/hcs_quadrature.cpp
+  src/hcs_montecarlo.cpp
 )
 add_library(roughcool::theory ALIAS roughcool_theory)
 set_target_properties(roughcool_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME roughcool_theory)

@@ -1,0 +1,90 @@
+#include "roughcool/theory/hcs_montecarlo.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "roughcool/theory/error.hpp"
+#include "roughcool/theory/random.hpp"
+
+namespace roughcool {
+
+namespace {
+
+Vec3 gaussian(RandomStream& r, double sd) { return {sd * r.normal(), sd * r.normal(), sd * r.normal()}; }
+
+// Sum and sum of squares of the centred samples for a mean and its standard error. The shift (the first
+// sample) keeps the variance free of cancellation when the mean is large against the spread.
+struct Accumulator {
+  double shift = 0, sum = 0, sum2 = 0;
+  bool first = true;
+  void add(double x) {
+    if (first) {
+      shift = x;
+      first = false;
+    }
+    const double d = x - shift;
+    sum += d;
+    sum2 += d * d;
+  }
+  double mean(double n) const { return shift + sum / n; }
+  double std_error(double n) const {
+    if (n < 2) return infinity;
+    const double var = (sum2 - sum * sum / n) / (n - 1);
+    return std::sqrt(std::max(var, 0.0) / n);
+  }
+};
+
+}  // namespace
+
+MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, const MonteCarloOptions& opt) {
+  validate(m);
+  if (!(T > 0.0) || std::isinf(T)) throw InvalidParameter("T", "(0, inf)", T);
+  if (!(R >= 0.0) || std::isinf(R)) throw InvalidParameter("R", "[0, inf)", R);
+  if (opt.samples < 2) throw InvalidParameter("samples", "at least 2", static_cast<double>(opt.samples));
+  const CollisionRule rule(m, opt.cohesion);  // validates kappa
+  const double a = 1.0, inertia = m.q * a * a / 4.0;
+  const double sd_v = std::sqrt(T), sd_w = std::sqrt(R / inertia);
+  RandomStream rng(opt.seed, opt.stream);
+  Accumulator acc_tr, acc_rot;
+  for (std::uint64_t i = 0; i < opt.samples; ++i) {
+    PairState p;
+    if (opt.sampling == MonteCarloOptions::Sampling::full_pairs) {
+      p = {gaussian(rng, sd_v), gaussian(rng, sd_v), gaussian(rng, sd_w), gaussian(rng, sd_w)};
+    } else {
+      const Vec3 v12 = gaussian(rng, sd_v * std::numbers::sqrt2), w12 = gaussian(rng, sd_w * std::numbers::sqrt2);
+      p = {0.5 * v12, -0.5 * v12, 0.5 * w12, 0.5 * w12};
+    }
+    Vec3 n = Vec3::UnitZ();
+    if (opt.normal == MonteCarloOptions::Normal::random) n = gaussian(rng, 1.0).normalized();
+    // g_n = n.g = n.v12 (the spin term is normal to n). A receding pair (g_n > 0) is the approaching pair of
+    // -n; the Maxwellians are invariant under the rotation taking n to -n, so
+    //   E[max(0, -g_n) dE] = (1/2) E[|g_n| dE(approaching normal)]   - no sample is wasted.
+    double gn = n.dot(p.v1 - p.v2);
+    if (gn > 0) {
+      n = -n;
+      gn = -gn;
+    }
+    const double etr0 = 0.5 * (p.v1.squaredNorm() + p.v2.squaredNorm());
+    const double erot0 = 0.5 * inertia * (p.w1.squaredNorm() + p.w2.squaredNorm());
+    rule.apply(p, n, a);
+    const double etr1 = 0.5 * (p.v1.squaredNorm() + p.v2.squaredNorm());
+    const double erot1 = 0.5 * inertia * (p.w1.squaredNorm() + p.w2.squaredNorm());
+    acc_tr.add(-gn * (etr1 - etr0));
+    acc_rot.add(-gn * (erot1 - erot0));
+  }
+  // dT/dtau = (sqrt(pi)/4) E[max(0,-g_n) dE_tr] = (sqrt(pi)/8) E[|g_n| dE_tr]: derivation in docs/rates.md.
+  const double c = std::sqrt(std::numbers::pi) / 8.0;
+  const double n = static_cast<double>(opt.samples);
+  MonteCarloRates r;
+  r.samples = opt.samples;
+  r.dT_dtau = c * acc_tr.mean(n);
+  r.dR_dtau = c * acc_rot.mean(n);
+  r.se_dT = c * acc_tr.std_error(n);
+  r.se_dR = c * acc_rot.std_error(n);
+  const double t32 = T * std::sqrt(T);
+  r.reduced = {r.dT_dtau / t32, r.dR_dtau / t32};
+  r.reduced_se = {r.se_dT / t32, r.se_dR / t32};
+  return r;
+}
+
+}  // namespace roughcool
