@@ -124,9 +124,22 @@ TEST_CASE("hcs_montecarlo: strong cohesion makes every contact stick: the consta
   CHECK(w.dT_dtau > cf.trans + 10 * w.se_dT);
 }
 
-TEST_CASE("hcs_montecarlo: degree-3/2 homogeneity without cohesion, fixed seed reproducibility") {
-  // The draws scale exactly with sqrt(T) at fixed R/T, so the estimate scales like T^{3/2} up to rounding.
+TEST_CASE("hcs_montecarlo: degree-3/2 homogeneity, T = 1e-300, fixed seed reproducibility") {
+  // Without cohesion the sampler draws at (1, R/T) and scales by T^{3/2}: same seed, same reduced rates.
   const Material m = make(0.9, 0.5, 0.5);
+  const auto tiny = hcs_rates_montecarlo(m, 1e-300, 0.5e-300, opts(20000, 70));
+  CHECK(std::isfinite(tiny.reduced.trans));
+  CHECK(tiny.reduced.trans < 0.0);
+  CHECK(tiny.dT_dtau == 0.0);  // T^{3/2} = 1e-450 underflows, as in hcs_rates(); the reduced rates do not
+  // With cohesion the state is sampled as given: at kappa = 0+ (no sliding change at T = 4: kappa tiny) the
+  // scaling still holds to rounding, which checks the direct path too.
+  MonteCarloOptions oc = opts(20000, 70);
+  oc.cohesion.kappa = 1e-300;
+  const auto c1 = hcs_rates_montecarlo(m, 1.0, 0.5, oc);
+  const auto c4 = hcs_rates_montecarlo(m, 4.0, 2.0, oc);
+  CHECK(c4.dT_dtau == Approx(8.0 * c1.dT_dtau).epsilon(1e-12));
+  CHECK(c4.dR_dtau == Approx(8.0 * c1.dR_dtau).epsilon(1e-12));
+  CHECK(tiny.reduced.trans == Approx(c1.reduced.trans).epsilon(1e-12));
   const auto a = hcs_rates_montecarlo(m, 1.0, 0.5, opts(20000, 70));
   const auto b = hcs_rates_montecarlo(m, 4.0, 2.0, opts(20000, 70));
   CHECK(b.dT_dtau == Approx(8.0 * a.dT_dtau).epsilon(1e-12));

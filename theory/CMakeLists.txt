@@ -7,6 +7,8 @@ add_library(roughcool_theory
   src/hcs_rates.cpp
   src/hcs_quadrature.cpp
   src/hcs_montecarlo.cpp
+  src/integrators.cpp
+  src/cooling.cpp
 )
 add_library(roughcool::theory ALIAS roughcool_theory)
 set_target_properties(roughcool_theory PROPERTIES EXPORT_NAME theory OUTPUT_NAME roughcool_theory)

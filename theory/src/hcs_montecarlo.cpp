@@ -43,7 +43,13 @@ MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, cons
   if (opt.samples < 2) throw InvalidParameter("samples", "at least 2", static_cast<double>(opt.samples));
   const CollisionRule rule(m, opt.cohesion);  // validates kappa
   const double a = 1.0, inertia = m.q * a * a / 4.0;
-  const double sd_v = std::sqrt(T), sd_w = std::sqrt(R / inertia);
+  // Without cohesion the rates are homogeneous of degree 3/2 in (T, R): sample at (1, R/T) and scale by
+  // T^{3/2} at the end, so that T down to 1e-300 neither underflows the samples nor the reduced rates. With
+  // cohesion kappa fixes a velocity scale and the state is sampled as given.
+  const bool homogeneous = !(opt.cohesion.kappa > 0.0);
+  const double T_s = homogeneous ? 1.0 : T, R_s = homogeneous ? R / T : R;
+  if (std::isinf(R_s)) throw InvalidParameter("R/T", "finite", R_s);
+  const double sd_v = std::sqrt(T_s), sd_w = std::sqrt(R_s / inertia);
   RandomStream rng(opt.seed, opt.stream);
   Accumulator acc_tr, acc_rot;
   for (std::uint64_t i = 0; i < opt.samples; ++i) {
@@ -77,13 +83,13 @@ MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, cons
   const double n = static_cast<double>(opt.samples);
   MonteCarloRates r;
   r.samples = opt.samples;
-  r.dT_dtau = c * acc_tr.mean(n);
-  r.dR_dtau = c * acc_rot.mean(n);
-  r.se_dT = c * acc_tr.std_error(n);
-  r.se_dR = c * acc_rot.std_error(n);
-  const double t32 = T * std::sqrt(T);
-  r.reduced = {r.dT_dtau / t32, r.dR_dtau / t32};
-  r.reduced_se = {r.se_dT / t32, r.se_dR / t32};
+  const double t32 = T * std::sqrt(T), t32_s = T_s * std::sqrt(T_s);
+  r.reduced = {c * acc_tr.mean(n) / t32_s, c * acc_rot.mean(n) / t32_s};
+  r.reduced_se = {c * acc_tr.std_error(n) / t32_s, c * acc_rot.std_error(n) / t32_s};
+  r.dT_dtau = t32 * r.reduced.trans;
+  r.dR_dtau = t32 * r.reduced.rot;
+  r.se_dT = t32 * r.reduced_se.trans;
+  r.se_dR = t32 * r.reduced_se.rot;
   return r;
 }
 
