@@ -6,3 +6,4 @@ function(roughcool_add_bench name)
 endfunction()
 
 roughcool_add_bench(bench_cooling roughcool::theory)
+roughcool_add_bench(bench_rates roughcool::theory)
