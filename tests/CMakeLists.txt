@@ -74,3 +74,7 @@ roughcool_cli_test(rates_unknown_method 2 "method = simpson is out of range: all
 roughcool_cli_test(rates_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" rates --eps 1.5)
 roughcool_cli_test(rates_kappa_needs_montecarlo 2 "kappa = 1 is out of range" rates --kappa 1)
 roughcool_cli_test(rates_samples_range 2 "samples = 1 is out of range" rates --method montecarlo --samples 1)
+# The commands shown in docs/rates.md, exactly as written there.
+roughcool_cli_test(docs_rates_closed 0 "\"method\":\"closed\"" rates --R 0.4 --method closed --json)
+roughcool_cli_test(docs_rates_quadrature 0 "\"method\":\"quadrature\"" rates --R 0.4 --method quadrature --json)
+roughcool_cli_test(docs_rates_montecarlo 0 "\"samples\":1000000,\"seed\":7" rates --R 0.4 --method montecarlo --samples 1000000 --seed 7 --json)
