@@ -4,6 +4,8 @@ add_library(roughcool_theory
   src/error.cpp
   src/material.cpp
   src/collision.cpp
+  src/asymptotic.cpp
+  src/phase_boundary.cpp
   src/hcs_rates.cpp
   src/hcs_quadrature.cpp
   src/hcs_montecarlo.cpp

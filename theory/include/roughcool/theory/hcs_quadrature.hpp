@@ -36,6 +36,8 @@ struct QuadratureRates {
 
 /// Reduced rates (a_T, a_R) at alpha = R/(qT) >= 0 by quadrature. Throws InvalidParameter for a bad material
 /// or alpha, SolverFailure if GSL fails or a moment's error estimate exceeds 10 rel_tol.
+/// GSL's error handler is process-wide: it is switched off for the duration of the call and restored after,
+/// like the GSL integrators do, so do not run this concurrently with other GSL users in other threads.
 QuadratureRates hcs_reduced_rates_quadrature(const Material& m, double alpha, const QuadratureOptions& opt = {});
 
 }  // namespace roughcool
