@@ -4,6 +4,7 @@ add_executable(roughcool
   output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
+  cmd_rates.cpp
   cmd_ratio.cpp
   cmd_mu1.cpp
   cmd_phase.cpp

@@ -6,6 +6,7 @@ function(roughcool_add_bench name)
 endfunction()
 
 roughcool_add_bench(bench_cooling roughcool::theory)
+roughcool_add_bench(bench_rates roughcool::theory)
 
 add_executable(bench_phase bench_phase.cpp)
 target_link_libraries(bench_phase PRIVATE roughcool::theory)

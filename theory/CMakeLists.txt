@@ -7,6 +7,8 @@ add_library(roughcool_theory
   src/asymptotic.cpp
   src/phase_boundary.cpp
   src/hcs_rates.cpp
+  src/hcs_quadrature.cpp
+  src/hcs_montecarlo.cpp
   src/integrators.cpp
   src/cooling.cpp
 )
