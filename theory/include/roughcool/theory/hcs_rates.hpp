@@ -66,7 +66,9 @@ HcsRates hcs_rates(const Material& m, double T, double R);
 
 namespace detail {
 /// Eq. (18) exactly as printed (with cos(gamma0) in the arctan denominators). Kept to show where the printed
-/// form loses accuracy (0/0 at mu = inf, cancellation at mu -> 0); not used by the solver. No beta_min.
+/// form loses accuracy; not used by the solver. No beta_min. At mu = inf the arctan(y)/(y cos) term is 0/0 in exact
+/// arithmetic; in double cos(pi/2) = 6e-17 turns it into 0 instead of its limit 1, a silently wrong a_T (off by
+/// eta0/2); at mu -> 0 and mu -> 1e8 terms cancel to ~1e-8 relative.
 ReducedRates printed_eq18(const Material& m, double alpha);
 /// (z - sin z) / 16 without cancellation: the sliding-branch integral int sqrt(u (1-u)) du.
 double z_minus_sin_z(double z);
