@@ -261,6 +261,17 @@ int main(int argc, char** argv) {
     if (m == OdeMethod::cvode_bdf || m == OdeMethod::gsl_msbdf || m == OdeMethod::cvode_adams)
       row("finite-difference Jacobian", run(no_jac, c.ref, c.y0, o));
     row("integrated in t instead of s", run(hcs2_in_t(), in_t, c.y0, o));
+    {
+      OdeOptions d = o;
+      d.atol = OdeOptions{}.atol;
+      const Result r = run(c.p, c.ref, c.y0, d);
+      row(fmt::format("default atol = {:g} (T falls to 1e-12)", d.atol), r);
+    }
+    if (m == OdeMethod::cvode_bdf || m == OdeMethod::cvode_adams) {
+      detail::set_cvode_tstop_at_outputs(true);
+      row("tstop at every output instead of interpolation", run(c.p, c.ref, c.y0, o));
+      detail::set_cvode_tstop_at_outputs(false);
+    }
     detail::set_workspace_caching(false);
     row("workspace created per call", run(c.p, c.ref, c.y0, o));
     detail::set_workspace_caching(true);

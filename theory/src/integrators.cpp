@@ -146,6 +146,7 @@ struct CallContext {
 };
 
 thread_local bool caching_enabled = true;
+thread_local bool cvode_tstop_at_outputs = false;
 
 // Emits y0 if the first output time is t0 itself (no solver can "step" a zero distance); returns the first index
 // still to be integrated to.
@@ -346,6 +347,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
     // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration.
     cvode_check(CVodeSetMaxNumSteps(mem, std::max(1L, o.max_steps - steps_done)), "CVodeSetMaxNumSteps", &ws);
+    if (cvode_tstop_at_outputs) cvode_check(CVodeSetStopTime(mem, t_out[i]), "CVodeSetStopTime", &ws);
     sunrealtype t_reached = t0;
     // CV_NORMAL: CVODE steps past t_out[i] (but never past tstop) and evaluates its Nordsieck interpolant at exactly
     // t_out[i]. The interpolant has the order of the current step, so its error is of the size of the local error
@@ -548,6 +550,8 @@ void set_workspace_caching(bool on) {
     gsl_cache.items.clear();
   }
 }
+
+void set_cvode_tstop_at_outputs(bool on) { cvode_tstop_at_outputs = on; }
 
 std::vector<double> gsl_rk8pd_fixed_steps(const OdeProblem& p, double t0, std::span<const double> y0, double t1,
                                           long n_steps) {

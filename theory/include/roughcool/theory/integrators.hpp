@@ -72,6 +72,9 @@ std::vector<double> gsl_rk8pd_fixed_steps(const OdeProblem& p, double t0, std::s
 /// Per-thread cache of solver workspaces (SUNContext, CVODE memory, GSL driver), on by default. Off = create and
 /// free them in every call; exists so the benchmark can measure what the cache saves.
 void set_workspace_caching(bool on);
+/// Benchmark-only switch (per thread, off by default): make CVODE stop exactly at every output time (tstop = t_out[i])
+/// instead of interpolating, to measure what the interpolation saves.
+void set_cvode_tstop_at_outputs(bool on);
 }  // namespace detail
 
 }  // namespace roughcool
