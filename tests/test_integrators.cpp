@@ -395,3 +395,53 @@ TEST_CASE("integrators: repeated calls reuse cached workspaces without leaking s
     CHECK(first == uncached);
   }
 }
+
+TEST_CASE("integrators: max_steps is a budget for the whole call, not per output") {
+  // Haff to t = 100 with 100 outputs: cvode-bdf needs > 100 steps in total but only a few per output interval.
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  std::vector<double> t_out;
+  for (int i = 1; i <= 100; ++i) t_out.push_back(i);
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.1;
+    const OdeStats full = integrate(haff, 0, y0, t_out, o, {});
+    REQUIRE(full.steps > 20);
+    o.max_steps = full.steps / 2;
+    CHECK_THROWS_AS(integrate(haff, 0, y0, t_out, o, {}), SolverFailure);
+    o.max_steps = full.steps;  // exactly enough
+    CHECK(integrate(haff, 0, y0, t_out, o, {}).steps == full.steps);
+  }
+}
+
+TEST_CASE("integrators: a given Jacobian is used, and observer exceptions reach the caller") {
+  const OdeProblem lin = linear_problem(linear_matrix());
+  const std::vector<double> y0{1.0, 0.5};
+  const std::vector<double> t_out{1, 10};
+  for (OdeMethod m : {OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_msbdf}) {
+    INFO(name(m));
+    long calls = 0;
+    OdeProblem counted = lin;
+    counted.jacobian = [&](double t, std::span<const double> y, std::span<double> j) {
+      ++calls;
+      lin.jacobian(t, y, j);
+    };
+    OdeOptions o;
+    o.method = m;
+    const OdeStats st = integrate(counted, 0, y0, t_out, o, {});
+    CHECK(calls > 0);
+    CHECK(st.jac_evals == calls);
+  }
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    CHECK_THROWS_WITH(integrate(lin, 0, y0, t_out, o,
+                                [](double t, std::span<const double>) {
+                                  if (t > 5) throw std::runtime_error("observer stop");
+                                }),
+                      "observer stop");
+  }
+}

@@ -512,11 +512,16 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
     if (gsl_odeiv2_control_init(d->c, o.atol, o.rtol, 1.0, 0.0) != GSL_SUCCESS) fail("control init failed", t0);
     gsl_odeiv2_driver_reset(d);  // forget the previous call's stepper history and step counts
     gsl_odeiv2_driver_reset_hstart(d, h0);
-    gsl_odeiv2_driver_set_nmax(d, static_cast<unsigned long>(o.max_steps));
   }
   double t = t0;
+  long accepted = 0;
   for (std::size_t i = first; i < t_out.size(); ++i) {
+    // The driver's step limit and counter d->n apply per driver_apply call; ours is the budget of the whole call.
+    if (accepted >= o.max_steps)
+      fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(GSL_EMAXITER)), t);
+    gsl_odeiv2_driver_set_nmax(d, static_cast<unsigned long>(o.max_steps - accepted));
     const int status = gsl_odeiv2_driver_apply(d, &t, t_out[i], y);
+    accepted += static_cast<long>(d->n);
     if (status != GSL_SUCCESS) {
       if (status == GSL_EMAXITER)
         fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(status)), t);
@@ -527,10 +532,8 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
     if (observer) observer(t_out[i], std::span<const double>(y, n));
   }
   OdeStats st;
-  if (first < t_out.size()) {
-    st.failed_steps = static_cast<long>(d->e->failed_steps);
-    st.steps = static_cast<long>(d->e->count) - st.failed_steps;
-  }
+  st.steps = accepted;
+  if (first < t_out.size()) st.failed_steps = static_cast<long>(d->e->failed_steps);
   st.rhs_evals = call.rhs_evals;
   st.jac_evals = call.jac_evals;
   ws.call = nullptr;
