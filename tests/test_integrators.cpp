@@ -411,6 +411,8 @@ TEST_CASE("integrators: max_steps is a budget for the whole call, not per output
     REQUIRE(full.steps > 20);
     o.max_steps = full.steps / 2;
     CHECK_THROWS_AS(integrate(haff, 0, y0, t_out, o, {}), SolverFailure);
+    o.max_steps = full.steps - 1;  // one step short of the budget the run needs
+    CHECK_THROWS_AS(integrate(haff, 0, y0, t_out, o, {}), SolverFailure);
     o.max_steps = full.steps;  // exactly enough
     CHECK(integrate(haff, 0, y0, t_out, o, {}).steps == full.steps);
   }

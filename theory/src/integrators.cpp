@@ -345,7 +345,15 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
                                     t_reached, ws.last_message, call.nonfinite_note()));
   };
   for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
-    // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration.
+    // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration. With the budget
+    // spent, an output CVODE has already stepped past can still be interpolated; anything else fails.
+    if (steps_done >= o.max_steps) {
+      sunrealtype t_cur = t0;
+      CVodeGetCurrentTime(mem, &t_cur);
+      if (t_out[i] > t_cur)
+        throw SolverFailure(fmt::format("{}: max_steps = {} exceeded before t = {:.10g} (reached t = {:.10g})",
+                                        to_string(o.method), o.max_steps, t_out[i], t_cur));
+    }
     cvode_check(CVodeSetMaxNumSteps(mem, std::max(1L, o.max_steps - steps_done)), "CVodeSetMaxNumSteps", &ws);
     if (cvode_tstop_at_outputs) cvode_check(CVodeSetStopTime(mem, t_out[i]), "CVodeSetStopTime", &ws);
     sunrealtype t_reached = t0;
@@ -517,11 +525,16 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
   long accepted = 0;
   for (std::size_t i = first; i < t_out.size(); ++i) {
     // The driver's step limit and counter d->n apply per driver_apply call; ours is the budget of the whole call.
-    if (accepted >= o.max_steps)
+    // GSL 2.7's driver tests n > nmax before counting the step, so it allows nmax + 1 steps (and nmax = 0 means
+    // no limit): the limit given is the remaining budget, and the exact check is ours, after the call.
+    const auto exceeded = [&] {
       fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(GSL_EMAXITER)), t);
+    };
+    if (accepted >= o.max_steps) exceeded();
     gsl_odeiv2_driver_set_nmax(d, static_cast<unsigned long>(o.max_steps - accepted));
     const int status = gsl_odeiv2_driver_apply(d, &t, t_out[i], y);
     accepted += static_cast<long>(d->n);
+    if (status == GSL_SUCCESS && accepted > o.max_steps) exceeded();
     if (status != GSL_SUCCESS) {
       if (status == GSL_EMAXITER)
         fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(status)), t);
