@@ -13,6 +13,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -99,6 +100,7 @@ struct CallContext {
 
   // Calls the user's rhs; returns 0 on success, 1 for a non-finite result, -1 if the rhs threw.
   int rhs(double t, const double* y, double* dydt) {
+    if (user_exception) return -1;  // already failed: do not call user code again while the solver unwinds
     ++rhs_evals;
     const std::size_t n = problem->dim;
     try {
@@ -122,6 +124,7 @@ struct CallContext {
 
   // Row-major Jacobian into `dfdy` (dim*dim); same return convention as rhs().
   int jacobian(double t, const double* y, double* dfdy) {
+    if (user_exception) return -1;
     ++jac_evals;
     const std::size_t n = problem->dim;
     try {
@@ -238,13 +241,16 @@ struct CvodeWorkspace {
   std::string last_message;
 
   CvodeWorkspace(OdeMethod m, std::size_t n);
-  ~CvodeWorkspace() {
+  ~CvodeWorkspace() { release(); }
+  void release() {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     if (y) N_VDestroy(y);
     if (sunctx) SUNContext_Free(&sunctx);
+    mem = nullptr, LS = nullptr, A = nullptr, y = nullptr, sunctx = nullptr;
   }
+  void setup(OdeMethod m, std::size_t n);
   CvodeWorkspace(const CvodeWorkspace&) = delete;
   CvodeWorkspace& operator=(const CvodeWorkspace&) = delete;
 };
@@ -274,13 +280,30 @@ void cvode_error_handler(int error_code, const char* module, const char* functio
   ws->last_message = fmt::format("{}/{}: {}", module ? module : "", function ? function : "", msg ? msg : "");
 }
 
+// CVodeGetReturnFlagName returns a malloc'ed string the caller must free.
+std::string cvode_flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : fmt::format("flag {}", flag);
+  std::free(name);
+  return s;
+}
+
 void cvode_check(int flag, const char* what, CvodeWorkspace* ws = nullptr) {
   if (flag >= 0) return;
-  throw SolverFailure(fmt::format("CVODE setup: {} failed with {}{}{}", what, CVodeGetReturnFlagName(flag),
+  throw SolverFailure(fmt::format("CVODE setup: {} failed with {}{}{}", what, cvode_flag_name(flag),
                                   ws && !ws->last_message.empty() ? ": " : "", ws ? ws->last_message : ""));
 }
 
 CvodeWorkspace::CvodeWorkspace(OdeMethod m, std::size_t n) : method(m), dim(n), jac_row_major(n * n) {
+  try {
+    setup(m, n);
+  } catch (...) {
+    release();  // a throwing constructor runs no destructor
+    throw;
+  }
+}
+
+void CvodeWorkspace::setup(OdeMethod m, std::size_t n) {
   if (SUNContext_Create(nullptr, &sunctx) != 0) throw SolverFailure("CVODE setup: SUNContext_Create failed");
   y = N_VNew_Serial(static_cast<sunindextype>(n), sunctx);
   if (!y) throw SolverFailure("CVODE setup: N_VNew_Serial failed");
@@ -341,7 +364,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   long steps_done = 0;
   auto fail = [&](int flag, double t_reached) {
     call.rethrow_user_exception();
-    throw SolverFailure(fmt::format("{}: {} at t = {:.10g}: {}{}", to_string(o.method), CVodeGetReturnFlagName(flag),
+    throw SolverFailure(fmt::format("{}: {} at t = {:.10g}: {}{}", to_string(o.method), cvode_flag_name(flag),
                                     t_reached, ws.last_message, call.nonfinite_note()));
   };
   for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
