@@ -16,4 +16,4 @@ function(roughcool_add_test name)
 endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
-roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
+roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)

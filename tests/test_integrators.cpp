@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
@@ -445,5 +446,34 @@ TEST_CASE("integrators: a given Jacobian is used, and observer exceptions reach 
                                   if (t > 5) throw std::runtime_error("observer stop");
                                 }),
                       "observer stop");
+  }
+}
+
+TEST_CASE("integrators: concurrent calls on two threads give the single-threaded results") {
+  // Workspaces are per thread; the GSL error handler is shared and reference-counted.
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  const std::vector<double> t_out{1, 10, 100};
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.05;
+    auto run = [&] {
+      std::vector<double> out;
+      for (int rep = 0; rep < 20; ++rep) {
+        out.clear();
+        integrate(haff, 0, y0, t_out, o, [&](double, auto y) { out.push_back(y[0]); });
+      }
+      return out;
+    };
+    const std::vector<double> serial = run();
+    std::vector<double> a, b;
+    std::thread ta([&] { a = run(); });
+    std::thread tb([&] { b = run(); });
+    ta.join();
+    tb.join();
+    CHECK(a == serial);
+    CHECK(b == serial);
   }
 }

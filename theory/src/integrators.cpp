@@ -18,6 +18,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "roughcool/theory/error.hpp"
@@ -419,10 +420,21 @@ void gsl_recording_handler(const char* reason, const char* file, int line, int g
   gsl_last_message = fmt::format("{} ({}, {}:{})", reason ? reason : "", gsl_strerror(gsl_errno), file ? file : "", line);
 }
 
+// The handler is process-global: the first active scope (over all threads) installs the recorder, the last one
+// restores the previous handler, so concurrent calls from several threads do not undo each other.
 struct GslHandlerScope {
-  gsl_error_handler_t* previous;
-  GslHandlerScope() : previous(gsl_set_error_handler(&gsl_recording_handler)) { gsl_last_message.clear(); }
-  ~GslHandlerScope() { gsl_set_error_handler(previous); }
+  static inline std::mutex mutex;
+  static inline int active = 0;
+  static inline gsl_error_handler_t* previous = nullptr;
+  GslHandlerScope() {
+    gsl_last_message.clear();
+    const std::lock_guard lock(mutex);
+    if (active++ == 0) previous = gsl_set_error_handler(&gsl_recording_handler);
+  }
+  ~GslHandlerScope() {
+    const std::lock_guard lock(mutex);
+    if (--active == 0) gsl_set_error_handler(previous);
+  }
   GslHandlerScope(const GslHandlerScope&) = delete;
   GslHandlerScope& operator=(const GslHandlerScope&) = delete;
 };
