@@ -477,3 +477,28 @@ TEST_CASE("integrators: concurrent calls on two threads give the single-threaded
     CHECK(b == serial);
   }
 }
+
+TEST_CASE("integrators: integrate() called from inside an observer (same method and dim) does not disturb the outer call") {
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  const std::vector<double> t_out{1, 10, 100};
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.05;
+    std::vector<double> plain, nested, inner;
+    integrate(haff, 0, y0, t_out, o, [&](double, auto y) { plain.push_back(y[0]); });
+    integrate(haff, 0, y0, t_out, o, [&](double t, auto y) {
+      nested.push_back(y[0]);
+      const std::vector<double> t_inner{t};
+      integrate(haff, 0, y0, t_inner, o, [&](double, auto yi) { inner.push_back(yi[0]); });
+    });
+    CHECK(nested == plain);
+    REQUIRE(inner.size() == plain.size());
+    // The inner run to t_out[i] is the same method on a different output grid, so not bit-identical; both are
+    // within ~1e-8 relative of the exact solution (rtol 1e-10 with the factors of the order test; rk4 at h = 0.05:
+    // ~4e-10), hence they agree to 1e-6.
+    for (std::size_t i = 0; i < plain.size(); ++i) CHECK(inner[i] == Approx(plain[i]).epsilon(1e-6));
+  }
+}

@@ -324,6 +324,16 @@ void CvodeWorkspace::setup(OdeMethod m, std::size_t n) {
   cvode_check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver", this);
 }
 
+// Binds a call's context to a workspace for the duration of the call, also when it throws.
+template <class Workspace>
+struct CallBinding {
+  Workspace& ws;
+  CallBinding(Workspace& w, CallContext& c) : ws(w) { ws.call = &c; }
+  ~CallBinding() { ws.call = nullptr; }
+  CallBinding(const CallBinding&) = delete;
+  CallBinding& operator=(const CallBinding&) = delete;
+};
+
 template <class Workspace>
 struct WorkspaceCache {
   std::vector<std::unique_ptr<Workspace>> items;
@@ -332,8 +342,9 @@ struct WorkspaceCache {
       uncached = std::make_unique<Workspace>(m, n);
       return *uncached;
     }
+    // A workspace in use (call != nullptr: integrate() called from inside an rhs or observer) is skipped.
     for (auto& w : items)
-      if (w->method == m && w->dim == n) return *w;
+      if (w->method == m && w->dim == n && w->call == nullptr) return *w;
     items.push_back(std::make_unique<Workspace>(m, n));
     return *items.back();
   }
@@ -347,7 +358,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   CvodeWorkspace& ws = cvode_cache.get(o.method, p.dim, uncached);
   CallContext call;
   call.problem = &p;
-  ws.call = &call;
+  const CallBinding binding(ws, call);
   ws.last_message.clear();
   void* mem = ws.mem;
   const std::size_t n = p.dim;
@@ -406,7 +417,6 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   st.rhs_evals = nfe + nfe_ls;
   st.jac_evals = nje;
   st.failed_steps = netf + ncfn;
-  ws.call = nullptr;
   return st;
 }
 
@@ -531,7 +541,7 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
   GslWorkspace& ws = gsl_cache.get(o.method, p.dim, uncached);
   CallContext call;
   call.problem = &p;
-  ws.call = &call;
+  const CallBinding binding(ws, call);
   ws.fd_atol = o.atol;
   const std::size_t n = p.dim;
   double* y = ws.y.data();
@@ -584,7 +594,6 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
   if (first < t_out.size()) st.failed_steps = static_cast<long>(d->e->failed_steps);
   st.rhs_evals = call.rhs_evals;
   st.jac_evals = call.jac_evals;
-  ws.call = nullptr;
   return st;
 }
 

@@ -57,8 +57,8 @@ using OdeObserver = std::function<void(double t, std::span<const double> y)>;
 /// Integrates from (t0, y0); calls observer(t, y) at each t in t_out (strictly increasing, t_out[0] >= t0) in order,
 /// with t equal to t_out[i] bit for bit. Throws InvalidParameter for bad options/times, SolverFailure (with the
 /// solver's own message) when a method fails, including when the rhs keeps producing NaN/inf.
-/// Not re-entrant from inside rhs/jacobian/observer of the same thread with the same method and dim (the solver
-/// workspace of a method is cached per thread and dimension to keep the per-call cost low).
+/// Solver workspaces are cached per thread, method and dim to keep the per-call cost low; calls from several threads
+/// and nested calls (from inside an rhs or observer) are safe.
 OdeStats integrate(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
                    const OdeOptions& o, const OdeObserver& observer);
 
