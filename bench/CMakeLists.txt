@@ -14,3 +14,6 @@ target_compile_features(bench_phase PRIVATE cxx_std_20)
 
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE roughcool::sim fmt::fmt)
+
+# Raw integrators: work-precision on Haff and a 2-D cooling-like problem (docs/bench/integrators.md).
+roughcool_add_bench(bench_integrators roughcool::theory fmt::fmt Boost::headers)

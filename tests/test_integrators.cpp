@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <thread>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <vector>
 
@@ -393,5 +394,111 @@ TEST_CASE("integrators: repeated calls reuse cached workspaces without leaking s
     integrate(haff, 0, y0, t_out, o, [&](double, auto y) { uncached.push_back(y[0]); });
     detail::set_workspace_caching(true);
     CHECK(first == uncached);
+  }
+}
+
+TEST_CASE("integrators: max_steps is a budget for the whole call, not per output") {
+  // Haff to t = 100 with 100 outputs: cvode-bdf needs > 100 steps in total but only a few per output interval.
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  std::vector<double> t_out;
+  for (int i = 1; i <= 100; ++i) t_out.push_back(i);
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.1;
+    const OdeStats full = integrate(haff, 0, y0, t_out, o, {});
+    REQUIRE(full.steps > 20);
+    o.max_steps = full.steps / 2;
+    CHECK_THROWS_AS(integrate(haff, 0, y0, t_out, o, {}), SolverFailure);
+    o.max_steps = full.steps - 1;  // one step short of the budget the run needs
+    CHECK_THROWS_AS(integrate(haff, 0, y0, t_out, o, {}), SolverFailure);
+    o.max_steps = full.steps;  // exactly enough
+    CHECK(integrate(haff, 0, y0, t_out, o, {}).steps == full.steps);
+  }
+}
+
+TEST_CASE("integrators: a given Jacobian is used, and observer exceptions reach the caller") {
+  const OdeProblem lin = linear_problem(linear_matrix());
+  const std::vector<double> y0{1.0, 0.5};
+  const std::vector<double> t_out{1, 10};
+  for (OdeMethod m : {OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_msbdf}) {
+    INFO(name(m));
+    long calls = 0;
+    OdeProblem counted = lin;
+    counted.jacobian = [&](double t, std::span<const double> y, std::span<double> j) {
+      ++calls;
+      lin.jacobian(t, y, j);
+    };
+    OdeOptions o;
+    o.method = m;
+    const OdeStats st = integrate(counted, 0, y0, t_out, o, {});
+    CHECK(calls > 0);
+    CHECK(st.jac_evals == calls);
+  }
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    CHECK_THROWS_WITH(integrate(lin, 0, y0, t_out, o,
+                                [](double t, std::span<const double>) {
+                                  if (t > 5) throw std::runtime_error("observer stop");
+                                }),
+                      "observer stop");
+  }
+}
+
+TEST_CASE("integrators: concurrent calls on two threads give the single-threaded results") {
+  // Workspaces are per thread; the GSL error handler is shared and reference-counted.
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  const std::vector<double> t_out{1, 10, 100};
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.05;
+    auto run = [&] {
+      std::vector<double> out;
+      for (int rep = 0; rep < 20; ++rep) {
+        out.clear();
+        integrate(haff, 0, y0, t_out, o, [&](double, auto y) { out.push_back(y[0]); });
+      }
+      return out;
+    };
+    const std::vector<double> serial = run();
+    std::vector<double> a, b;
+    std::thread ta([&] { a = run(); });
+    std::thread tb([&] { b = run(); });
+    ta.join();
+    tb.join();
+    CHECK(a == serial);
+    CHECK(b == serial);
+  }
+}
+
+TEST_CASE("integrators: integrate() called from inside an observer (same method and dim) does not disturb the outer call") {
+  const OdeProblem haff = haff_problem();
+  const std::vector<double> y0{1.0};
+  const std::vector<double> t_out{1, 10, 100};
+  for (OdeMethod m : all_ode_methods) {
+    INFO(name(m));
+    OdeOptions o;
+    o.method = m;
+    o.fixed_step = 0.05;
+    std::vector<double> plain, nested, inner;
+    integrate(haff, 0, y0, t_out, o, [&](double, auto y) { plain.push_back(y[0]); });
+    integrate(haff, 0, y0, t_out, o, [&](double t, auto y) {
+      nested.push_back(y[0]);
+      const std::vector<double> t_inner{t};
+      integrate(haff, 0, y0, t_inner, o, [&](double, auto yi) { inner.push_back(yi[0]); });
+    });
+    CHECK(nested == plain);
+    REQUIRE(inner.size() == plain.size());
+    // The inner run to t_out[i] is the same method on a different output grid, so not bit-identical; both are
+    // within ~1e-8 relative of the exact solution (rtol 1e-10 with the factors of the order test; rk4 at h = 0.05:
+    // ~4e-10), hence they agree to 1e-6.
+    for (std::size_t i = 0; i < plain.size(); ++i) CHECK(inner[i] == Approx(plain[i]).epsilon(1e-6));
   }
 }
