@@ -4,6 +4,7 @@ add_executable(roughcool
   output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
+  cmd_report.cpp
   cmd_rates.cpp
   cmd_ratio.cpp
   cmd_mu1.cpp
@@ -15,5 +16,5 @@ add_executable(roughcool
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_link_libraries(roughcool PRIVATE roughcool::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
-target_link_libraries(roughcool PRIVATE roughcool::sim)
+target_link_libraries(roughcool PRIVATE roughcool::sim roughcool::compare)
 install(TARGETS roughcool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -25,6 +25,8 @@ roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIB
 
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
+roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
+roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
 
 # Packaging: find_package(roughcool) from an installed tree.
 add_test(NAME package_consumer
@@ -117,3 +119,9 @@ roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
 add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
 set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
+
+# roughcool report (the quick-start job): runs, and rejects bad input with one line and exit code 2.
+roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --tau-max 1 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report)
+roughcool_cli_test(report_bad_scene 2 "scene = fig99 is out of range" report --scene fig99)
+roughcool_cli_test(report_bad_replicas 2 "replicas = 0 is out of range" report --replicas 0 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bad)
+roughcool_cli_test(report_bad_eps 2 "eps = 2 is out of range" report --eps 2)

@@ -1,0 +1,89 @@
+// roughcool report: theory against simulation for one scene of the paper, with Gaussian-breakdown diagnostics.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "roughcool/compare/report.hpp"
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+namespace {
+
+struct ReportArgs {
+  MaterialOptions material;
+  compare::ReportConfig config;
+  std::string scene = "fig2";
+  bool no_plots = false;
+};
+
+// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
+const std::map<std::string, Material>& scenes() {
+  static const std::map<std::string, Material> s{{"fig2", {0.9, 0.5, 0.5, -1.0, 0.4}},
+                                                  {"fig3", {0.3, 0.2, 0.5, -1.0, 0.4}},
+                                                  {"fig8", {0.87, 0.25, 0.43, -1.0, 0.4}}};
+  return s;
+}
+
+void run_report(ReportArgs& a, const CLI::App& cmd) {
+  const auto it = scenes().find(a.scene);
+  if (it == scenes().end()) throw InvalidParameter("scene", "fig2, fig3 or fig8", a.scene);
+  Material m = it->second;
+  // explicit material options override the scene
+  if (cmd.count("--eps")) m.eps = a.material.m.eps;
+  if (cmd.count("--mu")) m.mu = a.material.m.mu;
+  if (cmd.count("--beta0")) m.beta0 = a.material.m.beta0;
+  if (cmd.count("--beta-min")) m.beta_min = a.material.m.beta_min;
+  if (cmd.count("--q")) m.q = a.material.m.q;
+  validate(m);
+  auto& c = a.config;
+  c.material = m;
+  c.scene = a.scene;
+  c.plots = !a.no_plots;
+  if (c.out_dir.empty()) c.out_dir = "report-" + a.scene;
+  require_range("phi", c.phi, 1e-12, 0.74, "(0, 0.74)");
+  require_range("tc", c.tc, 0.0, 1e300, "[0, inf)");
+  if (c.N < 2) throw InvalidParameter("N", "an integer >= 2", double(c.N));
+  compare::Report report(c);
+  report.run();
+  const auto& last = report.comparison().back();
+  std::cout << fmt::format(
+      "roughcool report {}: eps={} mu={} beta0={} | theory phase: {}\n"
+      "  tau = {:.4g}: T sim/theory = {:.4f}, R sim/theory = {:.4f}; spin kurtosis {:.3g} (Gaussian 3), "
+      "top-1% energy share {:.3g} (Maxwell {:.3g})\n  {} collisions in {:.1f} s; wrote {}/report.md\n",
+      a.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : to_string(report.asymptotic().phase), last.tau,
+      last.T_sim / last.T_theory, last.R_theory > 0 ? last.R_sim / last.R_theory : 0.0,
+      report.spin().kurtosis_component, report.spin().top1_energy_fraction, report.spin().top1_energy_fraction_maxwell,
+      report.collisions(), report.simulation_seconds(), c.out_dir);
+}
+
+const RegisterCommand reg{"report", [](CLI::App& parent) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* c = parent.add_subcommand(
+      "report",
+      "Theory against simulation for a scene of the paper: the HCS cooling curve (Eq. 18) and asymptotic state "
+      "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
+      "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
+      "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.");
+  c->add_option("--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)")
+      ->capture_default_str();
+  args->material.add_to(*c);
+  c->add_option("--N", args->config.N, "particles per replica")->capture_default_str();
+  c->add_option("--phi", args->config.phi, "volume fraction")->capture_default_str();
+  c->add_option("--tc", args->config.tc, "t_c model duration in units of tau (0 = off)")->capture_default_str();
+  c->add_option("--tau-max", args->config.tau_max, "end of the run and time of the diagnosed snapshot")
+      ->capture_default_str();
+  c->add_option("--replicas", args->config.replicas, "independent simulations (stream ids 0..M-1)")
+      ->capture_default_str();
+  c->add_option("--threads", args->config.threads, "threads for the replicas (0 = all cores)")->capture_default_str();
+  c->add_option("--seed", args->config.seed, "random seed of the simulations")->capture_default_str();
+  c->add_option("--bins", args->config.histogram_bins, "bins of the ln|omega| histogram")->capture_default_str();
+  c->add_option("-o,--out", args->config.out_dir, "output directory (default report-SCENE)");
+  c->add_flag("--no-plots", args->no_plots, "write the gnuplot scripts but do not run gnuplot");
+  c->callback([args, c] { run_report(*args, *c); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app

@@ -1,0 +1,72 @@
+#pragma once
+// Theory against simulation for one scene: the HCS cooling curve (Eq. 18), the asymptotic state (Eq. 23),
+// event-driven simulations of the paper's protocol, and the Gaussian-breakdown diagnostics of the final
+// snapshots, written as CSV tables, gnuplot plots and a Markdown report. The driver reads like the method:
+//   Report r(config); r.run();   // theory(), simulate(), diagnose(), write()
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "roughcool/compare/diagnostics.hpp"
+#include "roughcool/theory/asymptotic.hpp"
+#include "roughcool/theory/material.hpp"
+
+namespace roughcool::compare {
+
+struct ReportConfig {
+  std::string scene = "fig2";   ///< label used in titles and file names
+  Material material{0.9, 0.5, 0.5, -1.0, 0.4};
+  std::size_t N = 3250;         ///< particles per replica (paper: 3250)
+  double phi = 0.101;           ///< volume fraction (paper: 0.101)
+  double tc = 0.0;              ///< t_c model duration (units of tau), 0 = off
+  double tau_max = 1e4;
+  int replicas = 2;
+  int threads = 0;              ///< 0 = all cores
+  std::uint64_t seed = 1;
+  int histogram_bins = 40;
+  std::string out_dir;          ///< where everything is written (created)
+  bool plots = true;            ///< run gnuplot (if installed) on the written scripts
+};
+
+/// One time of the comparison: simulation mean and standard error over replicas, theory from Eq. (18).
+struct ComparisonRow {
+  double tau = 0, T_sim = 0, T_se = 0, R_sim = 0, R_se = 0, T_theory = 0, R_theory = 0;
+};
+
+class Report {
+ public:
+  explicit Report(ReportConfig config);
+
+  void run() {
+    theory();
+    simulate();
+    diagnose();
+    write();
+  }
+
+  void theory();    ///< asymptotic state; the cooling curve is evaluated on the simulation's grid in simulate()
+  void simulate();  ///< replicas of the event-driven simulation, then Eq. (18) at the same times
+  void diagnose();  ///< spin and velocity diagnostics of the pooled final snapshots
+  void write() const;
+
+  const ReportConfig& config() const { return c_; }
+  const AsymptoticState& asymptotic() const { return asym_; }
+  const std::vector<ComparisonRow>& comparison() const { return rows_; }
+  const VectorDiagnostics& spin() const { return spin_; }
+  const VectorDiagnostics& velocity() const { return vel_; }
+  const LogHistogram& spin_histogram() const { return hist_; }
+  std::uint64_t collisions() const { return collisions_; }
+  double simulation_seconds() const { return sim_seconds_; }
+
+ private:
+  ReportConfig c_;
+  AsymptoticState asym_;
+  std::vector<ComparisonRow> rows_;
+  std::vector<std::string> final_snapshots_;
+  VectorDiagnostics spin_, vel_;
+  LogHistogram hist_;
+  std::uint64_t collisions_ = 0;
+  double sim_seconds_ = 0;
+};
+
+}  // namespace roughcool::compare

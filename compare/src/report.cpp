@@ -1,0 +1,199 @@
+#include "roughcool/compare/report.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "roughcool/sim/run.hpp"
+#include "roughcool/sim/snapshot.hpp"
+#include "roughcool/theory/cooling.hpp"
+#include "roughcool/theory/error.hpp"
+#include "roughcool/version.hpp"
+
+namespace roughcool::compare {
+
+namespace fs = std::filesystem;
+
+Report::Report(ReportConfig config) : c_(std::move(config)) {
+  validate(c_.material);
+  if (c_.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", c_.replicas);
+  if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau-max", "(0, inf)", c_.tau_max);
+  if (c_.histogram_bins < 1) throw InvalidParameter("bins", "an integer >= 1", c_.histogram_bins);
+  if (c_.out_dir.empty()) throw InvalidParameter("out", "a directory name", "''");
+  std::error_code ec;
+  fs::create_directories(c_.out_dir, ec);
+  if (ec || !fs::is_directory(c_.out_dir)) throw InputError(fmt::format("cannot create output directory '{}'", c_.out_dir));
+}
+
+void Report::theory() {
+  // Eq. (23) assumes no floor; with beta_min the asymptotic state is Haff-like for both energies (Sec. 4).
+  if (c_.material.beta_min == -1.0) asym_ = asymptotic_state(c_.material);
+}
+
+void Report::simulate() {
+  sim::Params p;
+  p.N = c_.N;
+  p.phi = c_.phi;
+  p.material = c_.material;
+  p.tc = c_.tc;
+  p.seed = c_.seed;
+  sim::RunOptions o;
+  o.tau_max = c_.tau_max;
+  o.snapshot_tau = {c_.tau_max};
+  o.dir = (fs::path(c_.out_dir) / "sim").string();
+  o.checkpoints = false;
+  std::error_code ec;
+  fs::create_directories(o.dir, ec);
+  if (ec) throw InputError(fmt::format("cannot create directory '{}'", o.dir));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto results = sim::run_replicas(p, o, c_.replicas, c_.threads);
+  sim_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto means = sim::replica_means(results);  // tau, T, T_se, R, R_se, cpp, cpp_se
+  std::vector<double> taus;
+  for (const auto& m : means) taus.push_back(m[0]);
+  CoolingOptions co;
+  co.rtol = 1e-10;
+  const auto th = cool(c_.material, 1.0, 0.0, taus, co);
+  rows_.clear();
+  for (std::size_t i = 0; i < means.size(); ++i)
+    rows_.push_back({means[i][0], means[i][1], means[i][2], means[i][3], means[i][4], th.points[i].T, th.points[i].R});
+  collisions_ = 0;
+  final_snapshots_.clear();
+  for (const auto& r : results) {
+    collisions_ += r.collisions;
+    if (!r.snapshots.empty()) final_snapshots_.push_back(r.snapshots.back());
+  }
+}
+
+void Report::diagnose() {
+  std::vector<double> w, v;
+  for (const auto& file : final_snapshots_) {
+    const auto s = sim::read_snapshot(file);
+    for (std::size_t i = 0; i < s.N; ++i)
+      for (int d = 0; d < 3; ++d) {
+        w.push_back(s.w_phys(i, d));
+        v.push_back(s.v_phys(i, d));
+      }
+  }
+  if (w.size() < 6) return;
+  spin_ = vector_diagnostics(w);
+  vel_ = vector_diagnostics(v);
+  hist_ = log_abs_histogram(w, c_.histogram_bins);
+}
+
+namespace {
+
+std::string header(const ReportConfig& c, const std::string& what) {
+  const auto& m = c.material;
+  return fmt::format(
+      "# program: roughcool\n# version: {}\n# command: report\n# content: {}\n# scene: {}\n# eps: {}\n# mu: {}\n"
+      "# beta0: {}\n# beta_min: {}\n# q: {}\n# N: {}\n# phi: {}\n# tc: {}\n# tau_max: {}\n# replicas: {}\n"
+      "# seed: {}\n# theory: Eq. (18) closed form, gsl-rk8pd, rtol 1e-10\n# simulation: event-driven (roughcool sim)\n",
+      roughcool::version, what, c.scene, m.eps, m.mu, m.beta0, m.beta_min, m.q, c.N, c.phi, c.tc, c.tau_max,
+      c.replicas, c.seed);
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw InputError(fmt::format("cannot write '{}'", p.string()));
+  }
+  fs::rename(tmp, p);
+}
+
+std::string fmt_ratio(double a, double b) { return b > 0 ? fmt::format("{:.4f}", a / b) : "-"; }
+
+}  // namespace
+
+void Report::write() const {
+  const fs::path dir(c_.out_dir);
+  // comparison table
+  std::string csv = header(c_, "theory vs simulation");
+  csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory\n";
+  for (const auto& r : rows_)
+    csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g}\n", r.tau, r.T_sim, r.T_se, r.R_sim,
+                       r.R_se, r.T_theory, r.R_theory);
+  write_text(dir / "comparison.csv", csv);
+  std::string hcsv = header(c_, fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
+  hcsv += "ln_abs_omega,density,maxwell,lognormal\n";
+  for (std::size_t i = 0; i < hist_.centre.size(); ++i)
+    hcsv += fmt::format("{:.8g},{:.8g},{:.8g},{:.8g}\n", hist_.centre[i], hist_.density[i], hist_.maxwell[i],
+                        hist_.lognormal[i]);
+  write_text(dir / "spin_histogram.csv", hcsv);
+
+  // plots
+  const std::string gp_cool = fmt::format(
+      "set datafile separator ','\nset terminal pngcairo size 800,560 font ',10'\nset output 'cooling.png'\n"
+      "set logscale xy\nset format x '10^{{%L}}'\nset format y '10^{{%L}}'\nset grid\nset key bottom left\n"
+      "set xlabel 'tau'\nset ylabel 'T, R'\nset title 'eps = {}, mu = {}, beta0 = {}: theory (lines) vs simulation "
+      "(points, N = {}, {} replicas)'\n"
+      "plot 'comparison.csv' every ::1 using 1:6 with lines lw 2 lc 1 title 'T theory (Eq. 18)', \\\n"
+      "     '' every ::1 using 1:7 with lines lw 2 lc 2 title 'R theory', \\\n"
+      "     '' every ::1 using 1:2:3 with yerrorbars pt 7 ps 0.6 lc 1 title 'T simulation', \\\n"
+      "     '' every ::1 using 1:4:5 with yerrorbars pt 5 ps 0.6 lc 2 title 'R simulation'\n",
+      c_.material.eps, c_.material.mu, c_.material.beta0, c_.N, c_.replicas);
+  write_text(dir / "cooling.gp", gp_cool);
+  const std::string gp_hist = fmt::format(
+      "set datafile separator ','\nset terminal pngcairo size 800,560 font ',10'\nset output 'spin_histogram.png'\n"
+      "set grid\nset xlabel 'ln |omega|'\nset ylabel 'probability density'\n"
+      "set title 'Histogram of ln|omega| at tau = {} (cf. paper Fig. 9)'\n"
+      "plot 'spin_histogram.csv' using 1:2 with boxes fs solid 0.4 title 'simulation', \\\n"
+      "     '' using 1:3 with lines lw 2 title 'Maxwellian (same <omega^2>)', \\\n"
+      "     '' using 1:4 with lines lw 2 dt 2 title 'log-normal fit'\n",
+      c_.tau_max);
+  write_text(dir / "spin_histogram.gp", gp_hist);
+  bool plotted = false;
+  if (c_.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp && gnuplot spin_histogram.gp", dir.string());
+    plotted = std::system(cmd.c_str()) == 0;
+  }
+
+  // report
+  const auto& m = c_.material;
+  std::string md = fmt::format("# roughcool report: {}\n\n", c_.scene);
+  md += fmt::format("roughcool {} · eps = {}, mu = {}, beta0 = {}, beta_min = {}, q = {} · N = {}, phi = {}, t_c = {}, "
+                    "{} replicas, seed {} · tau_max = {}\n\n",
+                    roughcool::version, m.eps, m.mu, m.beta0, m.beta_min, m.q, c_.N, c_.phi, c_.tc, c_.replicas,
+                    c_.seed, c_.tau_max);
+  md += "## Asymptotic state of the theory (Eq. 23)\n\n";
+  if (m.beta_min > -1.0) {
+    md += "With a floor beta_min > -1 both energies decay like Haff's law at late times (paper Sec. 4).\n\n";
+  } else {
+    md += fmt::format("Phase: **{}**. Stationary ratios k = R/T:", to_string(asym_.phase));
+    if (asym_.zeros.empty()) md += " none (R/T grows without bound: rotational energy survives).";
+    for (const auto& z : asym_.zeros) md += fmt::format(" {:.6g} ({})", z.k, to_string(z.stability));
+    md += "\n\n";
+  }
+  md += fmt::format("## Cooling: theory against simulation\n\n{} collisions in {:.1f} s ({:.3g} collisions/s).\n\n",
+                    collisions_, sim_seconds_, sim_seconds_ > 0 ? collisions_ / sim_seconds_ : 0.0);
+  if (plotted) md += "![cooling](cooling.png)\n\n";
+  md += "| tau | T sim | ± | T theory | T sim/theory | R sim | ± | R theory | R sim/theory |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& r : rows_)
+    md += fmt::format("| {:.4g} | {:.5g} | {:.2g} | {:.5g} | {} | {:.5g} | {:.2g} | {:.5g} | {} |\n", r.tau, r.T_sim,
+                      r.T_se, r.T_theory, fmt_ratio(r.T_sim, r.T_theory), r.R_sim, r.R_se, r.R_theory,
+                      fmt_ratio(r.R_sim, r.R_theory));
+  md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
+  md += "| quantity | angular velocity | velocity | Maxwellian |\n|---|---|---|---|\n";
+  md += fmt::format("| kurtosis per component | {:.4g} | {:.4g} | 3 |\n", spin_.kurtosis_component, vel_.kurtosis_component);
+  md += fmt::format("| <u^4>/<u^2>^2 | {:.4g} | {:.4g} | 5/3 |\n", spin_.kurtosis_norm, vel_.kurtosis_norm);
+  md += fmt::format("| Sonine a2 | {:.4g} | {:.4g} | 0 |\n", spin_.a2, vel_.a2);
+  md += fmt::format("| KS distance from Maxwell | {:.4g} | {:.4g} | ~{:.2g} (sampling) |\n", spin_.ks_maxwell,
+                    vel_.ks_maxwell, spin_.n > 0 ? 0.87 / std::sqrt(double(spin_.n)) : 0.0);
+  md += fmt::format("| KS distance from fitted log-normal | {:.4g} | {:.4g} | - |\n", spin_.ks_lognormal, vel_.ks_lognormal);
+  md += fmt::format("| share of energy in top 1 % | {:.4g} | {:.4g} | {:.4g} |\n", spin_.top1_energy_fraction,
+                    vel_.top1_energy_fraction, spin_.top1_energy_fraction_maxwell);
+  md += fmt::format("| log-normal fit of |omega|: mu, sigma | {:.4g}, {:.4g} | | |\n\n", spin_.lognormal_mu,
+                    spin_.lognormal_sigma);
+  if (plotted) md += "![histogram of ln|omega|](spin_histogram.png)\n\n";
+  md += "Files: `comparison.csv`, `spin_histogram.csv` (with metadata), `cooling.gp`, `spin_histogram.gp`, `sim/` "
+        "(snapshots).\n";
+  write_text(dir / "report.md", md);
+}
+
+}  // namespace roughcool::compare

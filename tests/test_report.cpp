@@ -1,0 +1,54 @@
+// The report driver end to end on a small system: files are written with their metadata, and at early times,
+// where the initial Maxwellian makes the Gaussian closure exact, simulation and Eq. (18) agree.
+#include "roughcool/compare/report.hpp"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "roughcool/theory/error.hpp"
+
+using namespace roughcool;
+
+TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and writes everything") {
+  compare::ReportConfig c;
+  c.N = 2000;
+  c.tau_max = 2.0;
+  c.replicas = 2;
+  c.threads = 1;
+  c.plots = false;
+  c.out_dir = (std::filesystem::temp_directory_path() / "roughcool_test_report").string();
+  std::filesystem::remove_all(c.out_dir);
+  compare::Report r(c);
+  r.run();
+  CHECK(r.asymptotic().phase == Phase::rough);
+  // At tau <= 2 only ~1.5 collisions per particle have happened: the state is still close to the Maxwellian
+  // start, so the closure error is small; statistical error of T from 2 x 2000 particles is ~1.5 %.
+  for (const auto& row : r.comparison()) {
+    if (row.tau == 0 || row.tau > 2.0) continue;
+    CHECK(row.T_sim == Approx(row.T_theory).epsilon(0.03));
+    if (row.tau >= 0.5) CHECK(row.R_sim == Approx(row.R_theory).epsilon(0.06));
+  }
+  CHECK(r.spin().n == 2 * c.N);
+  for (const char* f : {"report.md", "comparison.csv", "spin_histogram.csv", "cooling.gp", "spin_histogram.gp"})
+    CHECK(std::filesystem::exists(std::filesystem::path(c.out_dir) / f));
+  std::ifstream in(std::filesystem::path(c.out_dir) / "comparison.csv");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  CHECK_THAT(ss.str(), Catch::Contains("# seed: 1") && Catch::Contains("# eps: 0.9") && Catch::Contains("# version:"));
+  std::filesystem::remove_all(c.out_dir);
+}
+
+TEST_CASE("report: bad configuration is rejected") {
+  compare::ReportConfig c;
+  c.out_dir = (std::filesystem::temp_directory_path() / "roughcool_test_report_bad").string();
+  c.replicas = 0;
+  CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
+  c.replicas = 1;
+  c.tau_max = -1;
+  CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
+  c.tau_max = 1;
+  c.out_dir = "/proc/forbidden/report";
+  CHECK_THROWS_AS(compare::Report(c), InputError);
+}
