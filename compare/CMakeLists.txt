@@ -2,6 +2,7 @@
 add_library(roughcool_compare
   src/diagnostics.cpp
   src/report.cpp
+  src/derivation.cpp
 )
 add_library(roughcool::compare ALIAS roughcool_compare)
 set_target_properties(roughcool_compare PROPERTIES EXPORT_NAME compare OUTPUT_NAME roughcool_compare)

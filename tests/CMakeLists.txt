@@ -27,6 +27,7 @@ roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool:
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
+roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
 
 # Packaging: find_package(roughcool) from an installed tree.
 add_test(NAME package_consumer
@@ -125,3 +126,5 @@ roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --tau-ma
 roughcool_cli_test(report_bad_scene 2 "scene = fig99 is out of range" report --scene fig99)
 roughcool_cli_test(report_bad_replicas 2 "replicas = 0 is out of range" report --replicas 0 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bad)
 roughcool_cli_test(report_bad_eps 2 "eps = 2 is out of range" report --eps 2)
+roughcool_cli_test(derive_fig2 0 "steps agree within their tolerance" derive --samples 100000)
+roughcool_cli_test(derive_bad_ratio 2 "ratio = -1 is out of range" derive --ratio -1)

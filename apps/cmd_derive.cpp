@@ -1,0 +1,72 @@
+// roughcool derive: the derivation of the HCS equations, step by step, each step checked by two routes.
+#include <fmt/format.h>
+
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/compare/derivation.hpp"
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+namespace {
+
+struct DeriveArgs {
+  MaterialOptions material;
+  OutputOptions output;
+  compare::DerivationOptions options;
+};
+
+void run_derive(const DeriveArgs& a) {
+  const Material m = a.material.get();
+  require_range("ratio", a.options.ratio, 0.0, 1e12, "[0, 1e12]");
+  if (a.options.samples < 1000) throw InvalidParameter("samples", "an integer >= 1000", double(a.options.samples));
+  const auto steps = compare::derivation_walkthrough(m, a.options);
+  Metadata meta = Metadata::for_command("derive");
+  meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
+  int failed = 0;
+  for (const auto& s : steps) failed += s.passed ? 0 : 1;
+  if (a.output.json) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const auto& s : steps)
+      j.push_back({{"equations", s.equations}, {"claim", s.claim}, {"route_a", s.route_a}, {"route_b", s.route_b},
+                   {"value_a", json_number(s.value_a)}, {"value_b", json_number(s.value_b)},
+                   {"discrepancy", json_number(s.discrepancy)}, {"tolerance", s.tolerance}, {"why", s.why},
+                   {"passed", s.passed}});
+    print_json(meta, {{"steps", j}, {"failed", failed}});
+  } else {
+    std::string md = fmt::format("# The HCS derivation, checked step by step (eps = {}, mu = {}, beta0 = {}, q = {})\n\n",
+                                 m.eps, m.mu, m.beta0, m.q);
+    md += "| eq. | claim | route A | route B | A | B | discrepancy | tolerance | ok |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& s : steps)
+      md += fmt::format("| {} | {} | {} | {} | {:.10g} | {:.10g} | {:.2e} | {:.1e} ({}) | {} |\n", s.equations, s.claim,
+                        s.route_a, s.route_b, s.value_a, s.value_b, s.discrepancy, s.tolerance, s.why,
+                        s.passed ? "yes" : "**NO**");
+    md += fmt::format("\n{} of {} steps agree within their tolerance.\n", steps.size() - failed, steps.size());
+    if (a.output.out_file.empty())
+      std::cout << md;
+    else
+      write_file_atomically(a.output.out_file, md);
+  }
+  if (failed > 0) throw SolverFailure(fmt::format("{} derivation step(s) outside their tolerance", failed));
+}
+
+const RegisterCommand reg{"derive", [](CLI::App& parent) {
+  auto args = std::make_shared<DeriveArgs>();
+  auto* c = parent.add_subcommand(
+      "derive",
+      "Walk through the derivation of the HCS equations (collision rule -> Gaussian average -> Eq. 18 -> small-mu "
+      "expansion -> asymptotic ratio -> mu2, mu1), checking every step numerically by two independent routes. "
+      "Prints a Markdown table (or --json); exits 1 if any step fails.");
+  args->material.add_to(*c);
+  c->add_option("--ratio", args->options.ratio, "R/T of the state at which the rates are compared")->capture_default_str();
+  c->add_option("--samples", args->options.samples, "Monte Carlo pairs")->capture_default_str();
+  c->add_option("--seed", args->options.seed, "Monte Carlo seed")->capture_default_str();
+  c->add_flag("--json", args->output.json, "one JSON object on stdout");
+  c->add_option("-o,--out", args->output.out_file, "write the Markdown table to FILE");
+  c->callback([args] { run_derive(*args); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app
