@@ -47,6 +47,7 @@ void run_cool(const CoolArgs& a) {
   if (!method) throw InvalidParameter("method", "cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf or rk4", a.method_name);
   o.method = *method;
   require_range("rtol", o.rtol, 1e-15, 0.5, "[1e-15, 0.5]");
+  require_range("atol", o.atol, 0.0, 0.5, "[0, 0.5] (0 = derived from rtol)");
   if (!(o.rk4_step > 0) || !std::isfinite(o.rk4_step)) throw InvalidParameter("rk4-step", "(0, inf)", o.rk4_step);
   std::vector<double> taus = a.tau;
   if (taus.empty()) {
@@ -74,7 +75,8 @@ void run_cool(const CoolArgs& a) {
       .set("model_error_bound", json_number(r.model_error_bound))
       .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(to_string(o.method)))
       .set("rtol", o.rtol)
-      .set("variables", "s = ln(1 + sqrt(T0) tau), X = ln T, Y = ln(R/T)")
+      .set("atol_log_variables", o.atol)
+      .set("variables", r.model == CoolingModel::full ? "s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T); Taylor start at tau = 1e-7/sqrt(T0)" : "s = ln(1 + sqrt(T0) tau), Y = ln R; T exact (Haff)")
       .set("steps", r.stats.steps)
       .set("rhs_evals", r.stats.rhs_evals);
   if (o.method == OdeMethod::rk4) meta.set("rk4_step", o.rk4_step);
@@ -109,7 +111,11 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
   c->add_option("--method", args->method_name, "integrator: cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf, rk4")
       ->capture_default_str();
   c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R")->capture_default_str();
-  c->add_option("--rk4-step", args->cooling.rk4_step, "rk4 only: fixed step in s = ln(1 + sqrt(T0) tau)")
+  c->add_option("--atol", args->cooling.atol,
+                "local absolute tolerance on ln T and ln(R/T), i.e. a per-step relative tolerance of T and R; "
+                "0 = derived from --rtol (calibrated per method so that the global error stays below --rtol)")
+      ->capture_default_str();
+  c->add_option("--rk4-step", args->cooling.rk4_step, "rk4 only: fixed step in s = ln(sqrt(T0) tau)")
       ->capture_default_str();
   c->add_option("--model", args->model_name,
                 "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "

@@ -203,3 +203,17 @@ TEST_CASE("cooling: bad input is rejected with the parameter's name") {
   o.rtol = 0;
   CHECK_THROWS_WITH(cool(m, 1.0, 0.0, ok, o), Catch::Contains("rtol"));
 }
+
+TEST_CASE("cooling: sparse output times far apart do not overflow (regression: alpha = inf at tau = 1e50)") {
+  // Reported by the phase work: with outputs only at {1e50, 1e100} a trial step overshot to R/T = inf.
+  // Above the unstable zero R/T grows without bound; the smooth-phase growth is R/T ~ tau^2.
+  const Material m{0.9, 0.15, 0.5, -1, 0.4};
+  const std::vector<double> taus{1e50, 1e100};
+  for (OdeMethod method : {OdeMethod::gsl_rk8pd, OdeMethod::cvode_bdf}) {
+    const auto r = cool(m, 1.0, 10.87, taus, opts(method, 1e-8));
+    const auto dense = cool(m, 1.0, 10.87, log_spaced(1.0, 1e100, 101), opts(method, 1e-8));
+    INFO(to_string(method));
+    CHECK(r.points.back().R == Approx(dense.points.back().R).epsilon(1e-6));
+    CHECK(r.points.back().T == Approx(dense.points.back().T).epsilon(1e-6));
+  }
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "roughcool/theory/error.hpp"
@@ -91,7 +92,7 @@ OdeOptions ode_options(const CoolingOptions& o) {
   OdeOptions ode;
   ode.method = o.method;
   // floors: below them the solvers report "too much accuracy" for |ln T| ~ 30 (a few ulps)
-  ode.atol = std::max(o.rtol * local_tolerance_factor(o.method), 1e-15);
+  ode.atol = o.atol > 0.0 ? o.atol : std::max(o.rtol * local_tolerance_factor(o.method), 1e-15);
   ode.rtol = std::max(ode.atol * 1e-1, 1e-15);
   ode.fixed_step = o.rk4_step;
   ode.max_steps = o.max_steps;
@@ -103,6 +104,7 @@ void check_inputs(const Material& m, double T0, double R0, std::span<const doubl
   if (!(T0 > 0.0) || !std::isfinite(T0)) throw InvalidParameter("T0", "(0, inf)", T0);
   if (!(R0 >= 0.0) || !std::isfinite(R0)) throw InvalidParameter("R0", "[0, inf)", R0);
   if (!(o.rtol > 0.0 && o.rtol < 1.0)) throw InvalidParameter("rtol", "(0, 1)", o.rtol);
+  if (!(o.atol >= 0.0 && o.atol < 1.0)) throw InvalidParameter("atol", "[0, 1) (0 = derived from rtol)", o.atol);
   for (std::size_t i = 0; i < tau_out.size(); ++i) {
     if (!(tau_out[i] >= 0.0) || !std::isfinite(tau_out[i])) throw InvalidParameter("tau", "finite values >= 0", tau_out[i]);
     if (i > 0 && !(tau_out[i] > tau_out[i - 1])) throw InvalidParameter("tau", "strictly increasing values", tau_out[i]);
@@ -170,6 +172,12 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
       return;
     }
     const double k = std::exp(Y);
+    if (!std::isfinite(k / q) || !std::isfinite(sqT)) {
+      // A trial step far outside the solution (huge steps between sparse outputs can overshoot): NaN makes the
+      // integrator reject the step and retry shorter instead of failing on alpha = inf.
+      dX = dY = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
     const auto a = rates(k / q);
     dX = sqT * a.trans;
     dY = sqT * (a.rot / k - a.trans);

@@ -22,7 +22,10 @@ struct CoolingOptions {
   CoolingModel model = CoolingModel::full;
   OdeMethod method = OdeMethod::gsl_rk8pd;  ///< fastest here at every tolerance (docs/bench/cooling.md)
   double rtol = 1e-10;       ///< requested relative accuracy of T and R
-  double rk4_step = 1e-2;    ///< rk4: fixed step in s = ln(1 + sqrt(T0) tau)
+  /// Local absolute tolerance on the integration variables ln T and ln(R/T) (a per-step relative tolerance on T
+  /// and R). 0 = derived from rtol with the calibrated factor of each method (docs/theory.md).
+  double atol = 0.0;
+  double rk4_step = 1e-2;    ///< rk4: fixed step in s = ln(sqrt(T0) tau) (small-mu model: ln(1 + sqrt(T0) tau))
   long max_steps = 10'000'000;
 };
 
@@ -44,7 +47,8 @@ struct CoolingResult {
 double model_error_bound(CoolingModel model, const Material& m, double T0, double R0, double tau_max);
 
 /// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
-/// Variables: s = ln(1 + sqrt(T0) tau), X = ln T, Y = ln(R/T); see docs/theory.md for why.
+/// Full model variables: s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T), started from a Taylor series at
+/// tau = 1e-7/sqrt(T0); see docs/theory.md for why.
 CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
                    const CoolingOptions& o);
 
