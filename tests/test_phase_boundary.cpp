@@ -202,3 +202,37 @@ TEST_CASE("Bad input is rejected with InvalidParameter") {
   o.from = -0.1;
   CHECK_THROWS_AS(continue_fold(o), InvalidParameter);
 }
+
+#include "roughcool/theory/random.hpp"
+
+TEST_CASE("Random materials, extremes included: the zero count flips from 0 to 2 across mu1") {
+  // Deterministic sample (seed 7) over eps near 0 and 1, beta0 near -1 and = 1, q in (0, 2/3], mu1 and the
+  // phase from the library; the check is that the phase changes exactly at the returned mu1 (within 1e-8
+  // relative, or a quarter of the gap to mu2 when that is smaller).
+  RandomStream r(7, 0);
+  int checked = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const double eps = i % 5 == 0 ? 1 - std::pow(10.0, -16 * r.uniform())
+                                  : (i % 7 == 0 ? std::pow(10.0, -12 * r.uniform()) : r.uniform());
+    double beta0 = i % 3 == 0 ? -1 + std::pow(10.0, -15 * r.uniform()) : (i % 11 == 0 ? 1.0 : 2 * r.uniform() - 1);
+    if (!(beta0 > -1)) beta0 = -1 + 1e-15;
+    const double q = i % 4 == 0 ? 1e-3 + (2.0 / 3.0 - 1e-3) * r.uniform() : 0.4;
+    INFO("eps=" << eps << " beta0=" << beta0 << " q=" << q);
+    const FoldPoint p = mu1_fold(eps, beta0, q);
+    REQUIRE(p.mu1 >= 0);
+    REQUIRE(p.mu1 <= p.mu2);
+    if (!std::isfinite(p.alpha) || p.mu1 == 0) continue;
+    const double d = std::min(1e-8, (p.mu2 - p.mu1) / p.mu1 / 4);
+    if (d < 1e-14) continue;  // fold beyond the resolution of double mu
+    Material m;
+    m.eps = eps;
+    m.beta0 = beta0;
+    m.q = q;
+    m.mu = p.mu1 * (1 + d);
+    CHECK(asymptotic_state(m).zeros.size() == 2);
+    m.mu = p.mu1 * (1 - d);
+    CHECK(asymptotic_state(m).zeros.empty());
+    ++checked;
+  }
+  CHECK(checked > 1500);
+}

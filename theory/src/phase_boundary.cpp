@@ -150,8 +150,10 @@ FoldPoint mu1_fold(double eps, double beta0, double q, const FoldOptions& opt) {
   double u = std::log(astar);
   int iters = 0;
   double mu_n = mu, u_n = u;
+  // Accept Newton only inside the bracket (slightly widened) and strictly below mu2: for mu >= mu2 F is
+  // increasing (docs/phase.md) and there is no fold.
   if (detail::newton_fold(eps, beta0, q, u_n, mu_n, iters, opt) && mu_n > br.first * (1 - 1e-6) &&
-      mu_n < br.second * (1 + 1e-6)) {
+      mu_n < br.second * (1 + 1e-6) && mu_n < m2) {
     return finish(eps, beta0, q, std::exp(u_n), mu_n, iters);
   }
   // Fallback: TOMS 748 on max F to full precision (slower, same answer).
