@@ -236,3 +236,13 @@ TEST_CASE("Random materials, extremes included: the zero count flips from 0 to 2
   }
   CHECK(checked > 1500);
 }
+
+TEST_CASE("phase_line_beta0 (continuation in beta0) equals mu1_fold at every point") {
+  std::vector<double> b;
+  for (int i = 0; i <= 40; ++i) b.push_back(-0.999 + 1.999 * i / 40.0);
+  const auto line = phase_line_beta0(0.9, b);
+  REQUIRE(line.size() == b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) CHECK(line[i].mu1 == Approx(mu1(0.9, b[i])).epsilon(1e-12));
+  CHECK_THROWS_AS(phase_line_beta0(0.9, {-1.0, 0.0}), InvalidParameter);
+  CHECK_THROWS_AS(phase_line_beta0(0.9, {0.5, 0.0}), InvalidParameter);
+}

@@ -304,49 +304,72 @@ FoldBranch continue_fold(const ContinuationOptions& o) {
   }
 }
 
-std::vector<FoldPoint> phase_line(double beta0, const std::vector<double>& eps, double q) {
-  if (eps.size() < 2) throw InvalidParameter("points", ">= 2", static_cast<double>(eps.size()));
-  for (std::size_t i = 0; i < eps.size(); ++i) {
-    check_params(eps[i], beta0, q);
-    if (i > 0 && !(eps[i] > eps[i - 1])) throw InvalidParameter("eps", "strictly increasing values", eps[i]);
+namespace {
+
+// Continuation over the grid's range, then one fixed-parameter Newton correction per grid value from the branch
+// interpolant; mu1_fold where the branch does not cover a value or the correction fails.
+std::vector<FoldPoint> resample(ContinuationParameter par, double fixed, const std::vector<double>& grid, double q) {
+  const bool in_eps = par == ContinuationParameter::eps;
+  if (grid.size() < 2) throw InvalidParameter("points", ">= 2", static_cast<double>(grid.size()));
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    if (in_eps)
+      check_params(grid[i], fixed, q);
+    else
+      check_params(fixed, grid[i], q);
+    if (i > 0 && !(grid[i] > grid[i - 1]))
+      throw InvalidParameter(in_eps ? "eps" : "beta0", "strictly increasing values", grid[i]);
   }
   ContinuationOptions o;
-  o.parameter = ContinuationParameter::eps;
-  o.fixed = beta0;
+  o.parameter = par;
+  o.fixed = fixed;
   o.q = q;
-  o.from = eps.front();
-  o.to = eps.back();
+  o.from = grid.front();
+  o.to = grid.back();
   const FoldBranch br = continue_fold(o);
+  auto par_of = [&](const FoldPoint& p) { return in_eps ? p.eps : p.beta0; };
+  auto direct = [&](double v) { return in_eps ? mu1_fold(v, fixed, q) : mu1_fold(fixed, v, q); };
   std::vector<FoldPoint> out;
-  out.reserve(eps.size());
+  out.reserve(grid.size());
   std::size_t j = 0;
-  for (double e : eps) {
-    if (e == 1.0) {
-      out.push_back(mu1_fold(e, beta0, q));
+  for (double v : grid) {
+    const double eps = in_eps ? v : fixed, beta0 = in_eps ? fixed : v;
+    if (eps == 1.0) {
+      out.push_back(direct(v));
       continue;
     }
-    while (j + 1 < br.points.size() && br.points[j + 1].eps < e) ++j;
+    while (j + 1 < br.points.size() && par_of(br.points[j + 1]) < v) ++j;
     bool done = false;
-    if (j + 1 < br.points.size() && br.points[j].eps <= e && std::isfinite(br.points[j + 1].alpha)) {
+    if (j + 1 < br.points.size() && par_of(br.points[j]) <= v && std::isfinite(br.points[j + 1].alpha) &&
+        std::isfinite(br.points[j].alpha)) {
       const auto& a = br.points[j];
       const auto& b = br.points[j + 1];
-      const double w = b.eps > a.eps ? (e - a.eps) / (b.eps - a.eps) : 0.0;
+      const double w = par_of(b) > par_of(a) ? (v - par_of(a)) / (par_of(b) - par_of(a)) : 0.0;
       double u = (1 - w) * std::log(a.alpha) + w * std::log(b.alpha);
       double mu = std::exp((1 - w) * std::log(a.mu1) + w * std::log(b.mu1));
       int iters = 0;
-      if (detail::newton_fold(e, beta0, q, u, mu, iters) && std::isfinite(u) && mu > 0 && mu < mu2(e)) {
-        // Guard against landing on a spurious solution: the fold must sit where f has its maximum.
+      if (detail::newton_fold(eps, beta0, q, u, mu, iters) && std::isfinite(u) && mu > 0 && mu < mu2(eps)) {
+        // Guard against landing on a spurious solution: the fold must sit where F has its maximum.
         double astar = 0;
-        detail::f_at_maximum(e, beta0, q, mu, &astar);
+        detail::f_at_maximum(eps, beta0, q, mu, &astar);
         if (std::abs(std::log(astar) - u) < 1e-6) {
-          out.push_back(finish(e, beta0, q, std::exp(u), mu, iters));
+          out.push_back(finish(eps, beta0, q, std::exp(u), mu, iters));
           done = true;
         }
       }
     }
-    if (!done) out.push_back(mu1_fold(e, beta0, q));
+    if (!done) out.push_back(direct(v));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<FoldPoint> phase_line(double beta0, const std::vector<double>& eps, double q) {
+  return resample(ContinuationParameter::eps, beta0, eps, q);
+}
+
+std::vector<FoldPoint> phase_line_beta0(double eps, const std::vector<double>& beta0, double q) {
+  return resample(ContinuationParameter::beta0, eps, beta0, q);
 }
 
 }  // namespace roughcool

@@ -61,6 +61,8 @@ FoldBranch continue_fold(const ContinuationOptions& opt);
 /// mu1 at the given values of eps (beta0 fixed): continuation branch, then one Newton correction at each
 /// requested eps from the branch interpolant. Falls back to mu1_fold where the branch does not cover a point.
 std::vector<FoldPoint> phase_line(double beta0, const std::vector<double>& eps, double q = 0.4);
+/// mu1 at the given values of beta0 (eps fixed), by continuation in beta0, the same way.
+std::vector<FoldPoint> phase_line_beta0(double eps, const std::vector<double>& beta0, double q = 0.4);
 
 namespace detail {
 /// Newton on the extended system at a fixed material parameter, from a guess (log alpha, mu).
