@@ -41,6 +41,8 @@ static roughcool::app::RegisterCommand reg{"fig5", [](CLI::App& parent) {
     if (o->points < 2) throw InvalidParameter("points", ">= 2", static_cast<double>(o->points));
     std::vector<double> mus = o->mu;
     if (mus.empty()) {
+      // At eps = 1 mu1 = mu2 = 0: the default family would be five copies of mu = 0.
+      if (o->eps == 1.0) throw InvalidParameter("eps", "[0, 1) unless --mu is given", o->eps);
       const FoldPoint p = mu1_fold(o->eps, o->beta0, o->q);
       mus = {0.5 * p.mu1, p.mu1, 0.5 * (p.mu1 + p.mu2), p.mu2, 2.0 * p.mu2};
     }

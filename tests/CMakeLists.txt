@@ -68,3 +68,4 @@ roughcool_cli_test(phase_vary_beta0 0 "^beta0,mu1,mu2" phase --vary beta0 --eps 
 roughcool_cli_test(phase_vary_beta0_min_bad 2 "error:" phase --vary beta0 --beta0-min -1)
 roughcool_cli_test(phase_vary_beta0_range_empty 2 "error:" phase --vary beta0 --beta0-min 0.5 --beta0-max 0.2)
 roughcool_cli_test(phase_vary_bad 2 "error:" phase --vary mu)
+roughcool_cli_test(phase_fig5_eps_1_default_mu 2 "error:" fig5 --eps 1)
