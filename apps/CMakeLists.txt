@@ -2,6 +2,8 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  cmd_cool.cpp
+  cmd_fig7.cpp
   cmd_ratio.cpp
   cmd_mu1.cpp
   cmd_phase.cpp

@@ -1,3 +1,12 @@
+# Benchmarks: not part of the test suite. Results and commands are recorded in docs/benchmarks.md.
+function(roughcool_add_bench name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+  target_compile_features(${name} PRIVATE cxx_std_20)
+endfunction()
+
+roughcool_add_bench(bench_cooling roughcool::theory)
+
 add_executable(bench_phase bench_phase.cpp)
 target_link_libraries(bench_phase PRIVATE roughcool::theory)
 target_compile_features(bench_phase PRIVATE cxx_std_20)
