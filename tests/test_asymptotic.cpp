@@ -345,3 +345,35 @@ TEST_CASE("roughcool::integrate with hcs_reduced_rates to long times: stable zer
     CHECK(std::abs((std::log(b[1]) + b[0]) - (std::log(a[1]) + a[0])) < 1e-3);
   }
 }
+
+#include "roughcool/theory/cooling.hpp"
+
+TEST_CASE("The lead's cooling integrator (cool, Eq. 18) to tau = 1e100 ends where the zeros of f say") {
+  // T decays like tau^-2, so tau = 1e100 is ~230 e-folds of the ratio flow in s = ln tau: far past any transient.
+  // Outputs every decade: with only {1e50, 1e100} a trial step of the integrator overflows R/(qT) and cool()
+  // throws "alpha = inf" (reported to the lead in the phase report).
+  const std::vector<double> tau = log_spaced(1.0, 1e100, 101);
+  const CoolingOptions o;  // full model, rtol 1e-10
+  auto ratio = [](const CoolingPoint& p) { return p.R / p.T; };
+  {
+    const Material m = mat(0.9, 0.5, 0.5);  // rough
+    const auto r = cool(m, 1.0, 0.0, tau, o);
+    CHECK(ratio(r.points.back()) == Approx(asymptotic_state(m).zeros[0].k).epsilon(1e-8));
+  }
+  {
+    const Material m = mat(0.9, 0.15, 0.5);  // intermediate
+    const auto st = asymptotic_state(m);
+    CHECK(ratio(cool(m, 1.0, 0.0, tau, o).points.back()) == Approx(st.zeros[0].k).epsilon(1e-8));
+    CHECK(ratio(cool(m, 1.0, 0.95 * *st.critical_ratio, tau, o).points.back()) == Approx(st.zeros[0].k).epsilon(1e-8));
+    const auto up = cool(m, 1.0, 1.05 * *st.critical_ratio, tau, o);
+    CHECK(ratio(up.points.back()) > 1e100);                                       // R/T unbounded
+    CHECK(up.points.back().R == Approx(up.points[50].R).epsilon(1e-8));             // R on a plateau
+  }
+  {
+    const Material m = mat(0.3, 0.2, 0.5);  // smooth (paper Fig. 3 parameters)
+    REQUIRE(asymptotic_state(m).zeros.empty());
+    const auto r = cool(m, 1.0, 0.0, tau, o);
+    CHECK(ratio(r.points.back()) > 1e100);
+    CHECK(r.points.back().R == Approx(r.points[50].R).epsilon(1e-8));
+  }
+}
