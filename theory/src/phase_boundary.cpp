@@ -35,7 +35,7 @@ AsymptoticFunction at(double eps, double beta0, double q, double mu) {
   return AsymptoticFunction(m);
 }
 
-// The extended system, scaled: r1 = f, r2 = Phi / (|2L| + Phi_0) keeps both rows O(1).
+// The extended system (f, Phi) at (log alpha, log mu). Newton is invariant to row scaling, so neither is scaled.
 struct Residual {
   double f, phi;
 };

@@ -39,7 +39,7 @@ struct ContinuationOptions {
   double fixed = 0.5;        ///< beta0 when continuing in eps, eps when continuing in beta0
   double q = 0.4;
   double from = 0.0, to = 1.0;  ///< parameter range (either order)
-  double initial_step = 0.02, min_step = 1e-9, max_step = 0.1;  ///< arclength in (log alpha / 10, mu, p)
+  double initial_step = 0.02, min_step = 1e-9, max_step = 0.1;  ///< arclength in (log alpha / 10, log mu, p)
   int max_points = 100000;
   double mu2_gap = 1e-9;     ///< stop when mu1 > (1 - mu2_gap) mu2
 };
