@@ -4,13 +4,16 @@ add_executable(roughcool
   output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
+  cmd_rates.cpp
   cmd_ratio.cpp
   cmd_mu1.cpp
   cmd_phase.cpp
   cmd_fig5.cpp
   cmd_fig6.cpp
+  cmd_sim.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_link_libraries(roughcool PRIVATE roughcool::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(roughcool PRIVATE roughcool::sim)
 install(TARGETS roughcool RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

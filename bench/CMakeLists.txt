@@ -6,7 +6,14 @@ function(roughcool_add_bench name)
 endfunction()
 
 roughcool_add_bench(bench_cooling roughcool::theory)
+roughcool_add_bench(bench_rates roughcool::theory)
 
 add_executable(bench_phase bench_phase.cpp)
 target_link_libraries(bench_phase PRIVATE roughcool::theory)
 target_compile_features(bench_phase PRIVATE cxx_std_20)
+
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE roughcool::sim fmt::fmt)
+
+# Raw integrators: work-precision on Haff and a 2-D cooling-like problem (docs/bench/integrators.md).
+roughcool_add_bench(bench_integrators roughcool::theory fmt::fmt Boost::headers)

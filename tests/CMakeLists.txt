@@ -16,11 +16,14 @@ function(roughcool_add_test name)
 endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
+roughcool_add_test(test_hcs_quadrature SOURCES test_hcs_quadrature.cpp LIBS roughcool::theory)
+roughcool_add_test(test_hcs_rates SOURCES test_hcs_rates.cpp LIBS roughcool::theory)
+roughcool_add_test(test_hcs_montecarlo SOURCES test_hcs_montecarlo.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::theory)
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
 
-roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
+roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
 
 # Packaging: find_package(roughcool) from an installed tree.
@@ -57,6 +60,28 @@ roughcool_cli_test(cool_unwritable_output 2 "cannot write output file" cool --po
 roughcool_cli_test(cool_mu_inf 0 "# mu: inf" cool --mu inf --points 3)
 roughcool_cli_test(fig7_runs 0 "^mu,tau,T,R" fig7 --points 3 --mu-list 0.1,inf)
 roughcool_cli_test(fig7_empty_range 2 "tau-min" fig7 --tau-min 10 --tau-max 1)
+
+# roughcool rates: the three methods run and print what they promise; bad input is one line and exit code 2.
+roughcool_cli_test(rates_json 0 "\"dT_dtau\":.*\"dR_dtau\":.*\"dlnT_dtau\":.*\"reduced\":\\{\"a_T\":" rates --json)
+roughcool_cli_test(rates_haff 0 "\"a_T\":-0\\.25,\"a_R\":0\\.0" rates --mu 0 --eps 0 --R 3 --json)
+roughcool_cli_test(rates_csv 0 "^T,R,alpha,dT_dtau,dR_dtau,dlnT_dtau,a_T,a_R$" rates --R 0.4)
+roughcool_cli_test(rates_quadrature 0 "\"method\":\"quadrature\".*\"error_estimate\"" rates --method quadrature --beta-min 0 --json)
+roughcool_cli_test(rates_montecarlo 0 "\"seed\":7.*\"std_error\":\\{\"dT_dtau\":" rates --method montecarlo --samples 1000 --seed 7 --json)
+# sqrt(1e-300) a_T = 1e-150 * (-0.199): finite although T^{3/2} underflows
+roughcool_cli_test(rates_tiny_T 0 "\"dlnT_dtau\":-1\\.[0-9]+e-151" rates --T 1e-300 --json)
+roughcool_cli_test(rates_T_zero 2 "T = 0 is out of range: allowed \\(0, inf\\)" rates --T 0)
+roughcool_cli_test(rates_T_negative 2 "T = -1 is out of range" rates --T -1)
+roughcool_cli_test(rates_T_nan 2 "T = nan is out of range" rates --T nan)
+roughcool_cli_test(rates_R_negative 2 "R = -0.5 is out of range: allowed \\[0, inf\\)" rates --R -0.5)
+roughcool_cli_test(rates_R_nan 2 "R = nan is out of range" rates --R nan)
+roughcool_cli_test(rates_unknown_method 2 "method = simpson is out of range: allowed closed, quadrature or montecarlo" rates --method simpson)
+roughcool_cli_test(rates_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" rates --eps 1.5)
+roughcool_cli_test(rates_kappa_needs_montecarlo 2 "kappa = 1 is out of range" rates --kappa 1)
+roughcool_cli_test(rates_samples_range 2 "samples = 1 is out of range" rates --method montecarlo --samples 1)
+# The commands shown in docs/rates.md, exactly as written there.
+roughcool_cli_test(docs_rates_closed 0 "\"method\":\"closed\"" rates --R 0.4 --method closed --json)
+roughcool_cli_test(docs_rates_quadrature 0 "\"method\":\"quadrature\"" rates --R 0.4 --method quadrature --json)
+roughcool_cli_test(docs_rates_montecarlo 0 "\"samples\":1000000,\"seed\":7" rates --R 0.4 --method montecarlo --samples 1000000 --seed 7 --json)
 # Phase commands (docs/phase.md): bad input exits with code 2 and one line on stderr.
 roughcool_cli_test(phase_ratio_eps_above_1 2 "error:" ratio --eps 1.5 --mu 0.2)
 roughcool_cli_test(phase_ratio_beta0_minus_1 2 "error:" ratio --beta0 -1 --mu 0.2)
@@ -90,3 +115,10 @@ roughcool_cli_test(phase_vary_beta0_min_bad 2 "error:" phase --vary beta0 --beta
 roughcool_cli_test(phase_vary_beta0_range_empty 2 "error:" phase --vary beta0 --beta0-min 0.5 --beta0-max 0.2)
 roughcool_cli_test(phase_vary_bad 2 "error:" phase --vary mu)
 roughcool_cli_test(phase_fig5_eps_1_default_mu 2 "error:" fig5 --eps 1)
+
+roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
+roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
+roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
+add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
+set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)

@@ -1,0 +1,164 @@
+// roughcool rates: dT/dtau and dR/dtau of the homogeneous cooling state, Eq. (18), at one state (T, R), by the
+// closed form, by quadrature of the collision integral, or by Monte Carlo with the raw collision rule.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/theory/error.hpp"
+#include "roughcool/theory/hcs_montecarlo.hpp"
+#include "roughcool/theory/hcs_quadrature.hpp"
+#include "roughcool/theory/hcs_rates.hpp"
+
+namespace roughcool::app {
+namespace {
+
+enum class RateMethod { closed, quadrature, montecarlo };
+
+struct RatesArgs {
+  MaterialOptions material;
+  OutputOptions output;
+  double T = 1.0, R = 0.0;
+  std::string method_name = "closed";
+  long long samples = 1'000'000;
+  long long seed = 1;
+  double kappa = 0.0;
+};
+
+RateMethod parse_method(const std::string& name) {
+  static const std::map<std::string, RateMethod> methods{
+      {"closed", RateMethod::closed}, {"quadrature", RateMethod::quadrature}, {"montecarlo", RateMethod::montecarlo}};
+  const auto it = methods.find(name);
+  if (it == methods.end()) throw InvalidParameter("method", "closed, quadrature or montecarlo", name);
+  return it->second;
+}
+
+void run_rates(const RatesArgs& a) {
+  const Material m = a.material.get();
+  require_range("T", a.T, 0.0, 1e300, "(0, inf)");
+  if (!(a.T > 0.0)) throw InvalidParameter("T", "(0, inf)", a.T);
+  require_range("R", a.R, 0.0, 1e300, "[0, inf)");
+  const RateMethod method = parse_method(a.method_name);
+  require_range("kappa", a.kappa, 0.0, 1e300, "[0, inf)");
+  if (a.kappa > 0.0 && method != RateMethod::montecarlo)
+    throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);
+  if (method == RateMethod::montecarlo) {
+    if (a.samples < 2) throw InvalidParameter("samples", "an integer >= 2", static_cast<double>(a.samples));
+    if (a.seed < 0) throw InvalidParameter("seed", "an integer >= 0", static_cast<double>(a.seed));
+  }
+
+  const double alpha = a.R / (m.q * a.T);
+  const double sqrtT = std::sqrt(a.T), t32 = a.T * sqrtT;
+  Metadata meta = Metadata::for_command("rates");
+  meta.material(m).set("T", a.T).set("R", a.R).set("alpha", json_number(alpha));
+  meta.set("model", "homogeneous cooling state, Eq. (18) (Gaussian velocities and spins)");
+  meta.set("units", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t");
+  meta.set("method", a.method_name);
+
+  double dT = 0, dR = 0, dlnT = 0, aT = 0, aR = 0;
+  nlohmann::ordered_json std_error;
+  switch (method) {
+    case RateMethod::closed: {
+      const HcsRates r = hcs_rates(m, a.T, a.R);
+      dT = r.dT_dtau;
+      dR = r.dR_dtau;
+      dlnT = r.dlnT_dtau;
+      aT = r.reduced.trans;
+      aR = r.reduced.rot;
+      meta.set("tolerance", "rounding: <= 1e-13 relative to the largest term of each rate (tests: <= 1e-15)");
+      break;
+    }
+    case RateMethod::quadrature: {
+      const QuadratureOptions qo;
+      const QuadratureRates r = hcs_reduced_rates_quadrature(m, alpha, qo);
+      aT = r.reduced.trans;
+      aR = r.reduced.rot;
+      dT = t32 * aT;
+      dR = t32 * aR;
+      dlnT = sqrtT * aT;
+      meta.set("tolerance", qo.rel_tol).set("error_estimate", r.rel_error).set("intervals", r.intervals);
+      meta.set("quadrature", "GSL QAG, 61-point Gauss-Kronrod, in the impact angle (paper Appendix)");
+      break;
+    }
+    case RateMethod::montecarlo: {
+      MonteCarloOptions mo;
+      mo.samples = static_cast<std::uint64_t>(a.samples);
+      mo.seed = static_cast<std::uint64_t>(a.seed);
+      mo.cohesion.kappa = a.kappa;
+      const MonteCarloRates r = hcs_rates_montecarlo(m, a.T, a.R, mo);
+      dT = r.dT_dtau;
+      dR = r.dR_dtau;
+      aT = r.reduced.trans;
+      aR = r.reduced.rot;
+      dlnT = sqrtT * aT;
+      meta.set("samples", a.samples).set("seed", a.seed).set("stream", 0).set("kappa", a.kappa);
+      meta.set("normal", "fixed e_z").set("sampling", "pair frame (v12, w12)");
+      std_error["dT_dtau"] = json_number(r.se_dT);
+      std_error["dR_dtau"] = json_number(r.se_dR);
+      std_error["a_T"] = json_number(r.reduced_se.trans);
+      std_error["a_R"] = json_number(r.reduced_se.rot);
+      break;
+    }
+  }
+  if (!std::isfinite(aT) || !std::isfinite(aR))
+    throw SolverFailure(fmt::format("rates: non-finite result a_T = {}, a_R = {}", aT, aR));
+
+  if (a.output.effective() == Format::json) {
+    nlohmann::ordered_json j;
+    j["dT_dtau"] = json_number(dT);
+    j["dR_dtau"] = json_number(dR);
+    j["dlnT_dtau"] = json_number(dlnT);
+    j["reduced"] = {{"a_T", json_number(aT)}, {"a_R", json_number(aR)}};
+    if (!std_error.empty()) j["std_error"] = std_error;
+    if (a.output.out_file.empty()) {
+      print_json(meta, j);
+    } else {
+      nlohmann::ordered_json all;
+      all["meta"] = meta.fields;
+      for (const auto& [k, v] : j.items()) all[k] = v;
+      write_file_atomically(a.output.out_file, all.dump() + "\n");
+    }
+    return;
+  }
+  Table t;
+  t.columns = {"T", "R", "alpha", "dT_dtau", "dR_dtau", "dlnT_dtau", "a_T", "a_R"};
+  t.rows.push_back({a.T, a.R, alpha, dT, dR, dlnT, aT, aR});
+  if (!std_error.empty()) {
+    t.columns.insert(t.columns.end(), {"se_dT_dtau", "se_dR_dtau"});
+    t.rows.back().insert(t.rows.back().end(), {std_error["dT_dtau"].get<double>(), std_error["dR_dtau"].get<double>()});
+  }
+  write_table(meta, t, false, a.output.out_file);
+}
+
+const RegisterCommand reg{"rates", [](CLI::App& parent) {
+  auto args = std::make_shared<RatesArgs>();
+  auto* c = parent.add_subcommand(
+      "rates",
+      "Cooling rates of the homogeneous cooling state at one state (T, R): dT/dtau = T^{3/2} a_T(alpha) and "
+      "dR/dtau = T^{3/2} a_R(alpha), alpha = R/(q T), Eq. (18) extended by the beta_min floor. T = T_tr/T_tr(0), "
+      "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Three independent methods: the closed form, quadrature of the "
+      "collision integral over Maxwellians, and Monte Carlo with the raw collision rule.");
+  args->material.add_to(*c);
+  c->add_option("--T", args->T, "translational temperature T = T_tr/T_tr(0), > 0")->capture_default_str();
+  c->add_option("--R", args->R, "rotational temperature R = T_rot/T_tr(0), >= 0")->capture_default_str();
+  c->add_option("--method", args->method_name,
+                "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
+                "(sampled pairs, with standard errors)")
+      ->capture_default_str();
+  c->add_option("--samples", args->samples, "montecarlo: number of sampled colliding pairs")->capture_default_str();
+  c->add_option("--seed", args->seed, "montecarlo: random seed (Philox stream (seed, 0)); recorded in the output")
+      ->capture_default_str();
+  c->add_option("--kappa", args->kappa,
+                "montecarlo only: cohesion strength of Eq. (31), kappa = 2 F0 Dt1/m in units of (velocity)^(6/5) "
+                "at T_tr(0) = 1; 0 = pure Coulomb friction")
+      ->capture_default_str();
+  args->output.add_to(*c);
+  c->callback([args] { run_rates(*args); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app
