@@ -1,5 +1,5 @@
 // Collisions per CPU-second of the event-driven engine at phi = 0.101 (docs/bench/sim.md).
-// Usage: bench_sim [N ...] [--repeats R] [--collisions-per-particle C] [--queues calendar,heap]
+// Usage: bench_sim [N ...] [--repeats R] [--collisions-per-particle C] [--warmup W] [--epoch E] [--calendar-only]
 // For every N: elastic smooth spheres and Walton cooling (eps 0.9, mu 0.5, beta0 0.5), each with the calendar
 // queue and with the binary-heap variant, measured side by side in the same process; medians over R repeats.
 #include <fmt/format.h>
@@ -23,17 +23,22 @@ static double cpu_seconds() {
 int main(int argc, char** argv) {
   std::vector<std::size_t> Ns;
   int repeats = 3;
-  double cpp = 4.0;  // collisions per particle measured (after 10 per particle of warm-up)
+  double cpp = 4.0;
+  double epoch = 20.0;
+  double warmup = 10.0;  // collisions per particle from the lattice start before measuring  // collisions per particle measured (after 10 per particle of warm-up)
   std::vector<sim::QueueKind> queues{sim::QueueKind::calendar, sim::QueueKind::binary_heap};
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     if (s == "--repeats") repeats = std::atoi(argv[++a]);
     else if (s == "--collisions-per-particle") cpp = std::atof(argv[++a]);
     else if (s == "--calendar-only") queues = {sim::QueueKind::calendar};
+    else if (s == "--epoch") epoch = std::atof(argv[++a]);
+    else if (s == "--warmup") warmup = std::atof(argv[++a]);
     else Ns.push_back(static_cast<std::size_t>(std::atof(s.c_str())));
   }
   if (Ns.empty()) Ns = {3250, 32000};
-  fmt::print("# phi = 0.101; medians of {} repeats; {} collisions per particle measured after warm-up\n", repeats, cpp);
+  fmt::print("# phi = 0.101; medians of {} repeats; {} collisions per particle measured after {} of warm-up\n",
+             repeats, cpp, warmup);
   fmt::print("{:>8} {:>8} {:>9} {:>14} {:>10} {:>12}\n", "N", "model", "queue", "coll/CPU-s", "min..max", "bytes/part");
   for (std::size_t N : Ns) {
     for (int model = 0; model < 2; ++model) {
@@ -51,7 +56,8 @@ int main(int argc, char** argv) {
           } else {
             p.material = {0.9, 0.5, 0.5, -1.0, 0.4};  // Walton cooling
           }
-          p.equilibration = 10;  // warm-up (elastic smooth), leaves the lattice
+          p.epoch = epoch;
+          p.equilibration = warmup;  // warm-up (elastic smooth), leaves the lattice
           sim::Simulation s(p);
           s.equilibrate();
           const auto n = static_cast<std::uint64_t>(cpp * static_cast<double>(N) / 2);

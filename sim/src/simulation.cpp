@@ -468,7 +468,8 @@ class Engine {
       predict_collisions_full(static_cast<std::int32_t>(i));
       predict_crossing(static_cast<std::int32_t>(i));
     }
-    // Bucket width: about 2.5 events per bucket near "now" (event density ~ N / mean lead time).
+    // Bucket width: about 1.5 events per bucket near "now" (event density ~ N / mean lead time); measured
+    // best among 0.7 ... 10 (docs/bench/sim.md).
     double sum = 0;
     std::size_t cnt = 0;
     for (const auto& s : slot_) {
@@ -481,7 +482,7 @@ class Engine {
     std::size_t nb = 1;
     while (nb < N_) nb <<= 1;
     const double mean = cnt ? sum / static_cast<double>(cnt) : 1.0;
-    queue_.reset(N_, p_.queue == QueueKind::binary_heap, 0.0, 2.5 * mean / static_cast<double>(nb));
+    queue_.reset(N_, p_.queue == QueueKind::binary_heap, 0.0, 1.5 * mean / static_cast<double>(nb));
     for (std::size_t i = 0; i < N_; ++i) schedule(static_cast<std::int32_t>(i));
   }
 
