@@ -56,3 +56,16 @@ file(SHA256 ${WORK}/resumed/timeseries.csv after)
 if(NOT before STREQUAL after)
   message(FATAL_ERROR "a failed resume changed the existing time series")
 endif()
+
+# docs/sim.md, "The t_c model and inelastic collapse": eps = 0.05 collapses without t_c, runs with it.
+execute_process(COMMAND ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "inelastic collapse.*tau = 0.2055")
+  message(FATAL_ERROR "expected the documented collapse, got ${rc}: ${err}")
+endif()
+run_ok(--eps 0.05 --mu 0.5 --beta0 0.5 --tc 1e-3 --tau-max 1e4 --out ${WORK}/c1)
+file(STRINGS ${WORK}/c1/timeseries.csv last REGEX "^10000,")
+file(STRINGS ${WORK}/c1/timeseries.csv tce REGEX "^# tc_elastic_collisions: [1-9]")
+if(last STREQUAL "" OR tce STREQUAL "")
+  message(FATAL_ERROR "the t_c run of docs/sim.md did not reach tau = 1e4 with t_c-elastic collisions")
+endif()
