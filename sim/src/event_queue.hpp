@@ -21,7 +21,7 @@ class EventQueue {
 
   void reset(std::size_t n, bool heap, double t0, double dt) {
     heap_mode_ = heap;
-    key_.assign(n, std::numeric_limits<double>::infinity());
+    node_.assign(n, Node{});
     if (heap_mode_) {
       heap_.clear();
       pos_.assign(n, -1);
@@ -31,10 +31,6 @@ class EventQueue {
     while (nb_ < n) nb_ <<= 1;
     mask_ = nb_ - 1;
     head_.assign(nb_, -1);
-    next_.assign(n, -1);
-    prev_.assign(n, -1);
-    bucket_.assign(n, 0);
-    where_.assign(n, nowhere);
     t0_ = t0;
     inv_dt_ = (dt > 0 && std::isfinite(dt)) ? 1.0 / dt : 1.0;
     cur_ = 0;
@@ -42,12 +38,12 @@ class EventQueue {
     overflow_ = -1;
   }
 
-  double key(std::int32_t i) const { return key_[i]; }
+  double key(std::int32_t i) const { return node_[i].key; }
 
   /// Inserts i with time t, or moves it there.
   void update(std::int32_t i, double t) {
     if (heap_mode_) {
-      key_[i] = t;
+      node_[i].key = t;
       if (pos_[i] < 0) {
         pos_[i] = static_cast<std::int32_t>(heap_.size());
         heap_.push_back(i);
@@ -58,22 +54,22 @@ class EventQueue {
       }
       return;
     }
-    if (where_[i] != nowhere) unlink(i);
-    key_[i] = t;
+    if (node_[i].where != nowhere) unlink(i);
+    node_[i].key = t;
     link(i);
   }
 
   /// Particle with the smallest (time, index); -1 if no finite event exists.
   std::int32_t top() {
     if (heap_mode_) {
-      if (heap_.empty() || !std::isfinite(key_[heap_[0]])) return -1;
+      if (heap_.empty() || !std::isfinite(node_[heap_[0]].key)) return -1;
       return heap_[0];
     }
     for (;;) {
       if (in_window_ == 0) {
         // Jump to the year of the earliest overflow event.
         std::int64_t kmin = never;
-        for (std::int32_t i = overflow_; i >= 0; i = next_[i]) kmin = std::min(kmin, bucket_[i]);
+        for (std::int32_t i = overflow_; i >= 0; i = node_[i].next) kmin = std::min(kmin, node_[i].bucket);
         if (kmin >= never) return -1;
         cur_ = kmin - (kmin & static_cast<std::int64_t>(mask_));
         redistribute();
@@ -86,15 +82,14 @@ class EventQueue {
         continue;
       }
       std::int32_t best = i;
-      for (i = next_[i]; i >= 0; i = next_[i])
-        if (key_[i] < key_[best] || (key_[i] == key_[best] && i < best)) best = i;
+      for (i = node_[i].next; i >= 0; i = node_[i].next)
+        if (node_[i].key < node_[best].key || (node_[i].key == node_[best].key && i < best)) best = i;
       return best;
     }
   }
 
   std::size_t memory_bytes() const {
-    return key_.capacity() * sizeof(double) + head_.capacity() * 4 + next_.capacity() * 4 + prev_.capacity() * 4 +
-           bucket_.capacity() * 8 + where_.capacity() + heap_.capacity() * 4 + pos_.capacity() * 4;
+    return node_.capacity() * sizeof(Node) + head_.capacity() * 4 + heap_.capacity() * 4 + pos_.capacity() * 4;
   }
 
  private:
@@ -108,36 +103,36 @@ class EventQueue {
   }
 
   void push_front(std::int32_t i, std::int32_t* h) {
-    prev_[i] = -1;
-    next_[i] = *h;
-    if (*h >= 0) prev_[*h] = i;
+    node_[i].prev = -1;
+    node_[i].next = *h;
+    if (*h >= 0) node_[*h].prev = i;
     *h = i;
   }
 
   void link(std::int32_t i) {
-    const std::int64_t k = bucket_of(key_[i]);
-    bucket_[i] = k;
+    const std::int64_t k = bucket_of(node_[i].key);
+    node_[i].bucket = k;
     if (k < cur_ + static_cast<std::int64_t>(nb_)) {
-      where_[i] = in_bucket;
+      node_[i].where = in_bucket;
       ++in_window_;
       push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
     } else {
-      where_[i] = in_overflow;
+      node_[i].where = in_overflow;
       push_front(i, &overflow_);
     }
   }
 
   void unlink(std::int32_t i) {
-    const bool bucket = where_[i] == in_bucket;
-    if (prev_[i] >= 0)
-      next_[prev_[i]] = next_[i];
+    const bool bucket = node_[i].where == in_bucket;
+    if (node_[i].prev >= 0)
+      node_[node_[i].prev].next = node_[i].next;
     else if (bucket)
-      head_[bucket_[i] & static_cast<std::int64_t>(mask_)] = next_[i];
+      head_[node_[i].bucket & static_cast<std::int64_t>(mask_)] = node_[i].next;
     else
-      overflow_ = next_[i];
-    if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
+      overflow_ = node_[i].next;
+    if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
     if (bucket) --in_window_;
-    where_[i] = nowhere;
+    node_[i].where = nowhere;
   }
 
   // At a year boundary all overflow events lie at or beyond it; move those inside the new year's window.
@@ -145,10 +140,10 @@ class EventQueue {
     std::int32_t i = overflow_;
     overflow_ = -1;
     while (i >= 0) {
-      const std::int32_t nx = next_[i];
-      const std::int64_t k = bucket_[i];
+      const std::int32_t nx = node_[i].next;
+      const std::int64_t k = node_[i].bucket;
       if (k < cur_ + static_cast<std::int64_t>(nb_)) {
-        where_[i] = in_bucket;
+        node_[i].where = in_bucket;
         ++in_window_;
         push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
       } else {
@@ -158,7 +153,7 @@ class EventQueue {
     }
   }
 
-  bool less(std::int32_t a, std::int32_t b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+  bool less(std::int32_t a, std::int32_t b) const { return node_[a].key < node_[b].key || (node_[a].key == node_[b].key && a < b); }
   void sift_up(std::int32_t p) {
     const std::int32_t x = heap_[p];
     while (p > 0) {
@@ -188,11 +183,15 @@ class EventQueue {
   }
 
   bool heap_mode_ = false;
-  std::vector<double> key_;
+  struct Node {
+    double key = std::numeric_limits<double>::infinity();
+    std::int64_t bucket = 0;
+    std::int32_t next = -1, prev = -1;
+    std::uint8_t where = 0;
+  };
+  std::vector<Node> node_;  // one 32-byte node per particle: an update touches one cache line
   // calendar
-  std::vector<std::int32_t> head_, next_, prev_;
-  std::vector<std::int64_t> bucket_;
-  std::vector<std::uint8_t> where_;
+  std::vector<std::int32_t> head_;
   std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
   std::int64_t cur_ = 0;
   std::int32_t overflow_ = -1;

@@ -444,17 +444,29 @@ class Engine {
       identity = identity && dest[i] == i;
     }
     if (identity) return;
-    permute(body_, dest);
-    permute(w_, dest);
-    permute(slot_, dest);
-    permute(id_, dest);
-    if (!tau_last_.empty()) permute(tau_last_, dest);
+    start.clear();
+    start.shrink_to_fit();
+    std::vector<char> done(N_);
+    permute(body_, dest, done);
+    permute(w_, dest, done);
+    permute(slot_, dest, done);
+    permute(id_, dest, done);
+    if (!tau_last_.empty()) permute(tau_last_, dest, done);
   }
+  // In place, following the cycles of dest (v[dest[i]] <- v[i]), so sorting needs no second copy of the state.
   template <class T>
-  static void permute(std::vector<T>& v, const std::vector<std::uint32_t>& dest) {
-    std::vector<T> out(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) out[dest[i]] = v[i];
-    v.swap(out);
+  static void permute(std::vector<T>& v, const std::vector<std::uint32_t>& dest, std::vector<char>& done) {
+    std::fill(done.begin(), done.end(), 0);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (done[i]) continue;
+      T x = v[i];
+      std::size_t k = i;
+      do {
+        k = dest[k];
+        std::swap(x, v[k]);
+        done[k] = 1;
+      } while (k != i);
+    }
   }
 
   void rebuild() {
