@@ -196,3 +196,22 @@ TEST_CASE("simulation: bad parameters are rejected with InvalidParameter") {
   CHECK(max_lattice_phi(3250) < std::numbers::pi / 6);
   CHECK(max_lattice_phi(3250) > 0.101);
 }
+
+TEST_CASE("simulation: the cohesion conversion kappa_sim = kappa S^(6/5) makes the rule scale invariant") {
+  // The engine runs on v_sim = S v_phys and hands the rule kappa S^(6/5) (docs/sim.md, Units). Check the law it
+  // relies on: applying the scaled rule to scaled velocities gives the scaled outcome of the physical collision.
+  const Material m{0.8, 0.3, 0.4, -0.5, 0.4};
+  const double kappa = 0.7, S = 37.0;
+  const CollisionRule phys(m, Cohesion{kappa}), scaled(m, Cohesion{kappa * std::pow(S, 1.2)});
+  const Vec3 n(0, 0, 1);
+  // Grazing contact: g_n = -0.1, |g_t| ~ 2, on the sliding branch where kappa |g_n|^(-1/5) dominates.
+  PairState a{Vec3(2.0, 0.1, -0.05), Vec3(0.0, 0.0, 0.05), Vec3(0.1, -0.2, 0.3), Vec3(0.0, 0.1, -0.1)};
+  PairState b{S * a.v1, S * a.v2, S * a.w1, S * a.w2};
+  const auto oa = phys.apply(a, n);
+  const auto ob = scaled.apply(b, n);
+  CHECK(oa.sliding);  // the cohesion term matters on this contact
+  CHECK(oa.eta != Approx(CollisionRule(m).eta(0.1, oa.g_t)));
+  CHECK(ob.beta == Approx(oa.beta).epsilon(1e-12));
+  CHECK((b.v1 / S - a.v1).norm() < 1e-12);
+  CHECK((b.w2 / S - a.w2).norm() < 1e-12);
+}
