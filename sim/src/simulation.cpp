@@ -705,7 +705,10 @@ class Engine {
     for (const auto& b : body_)
       for (int d = 0; d < 3; ++d) P[d] += b.v[d];
     const double E = kinetic_energy_sim();
-    r.momentum = std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / std::sqrt(static_cast<double>(N_) * 2.0 * E);
+    // Momentum is conserved exactly by the rule, so a residue from rounding stays constant in physical units while
+    // the gas cools: compare it with the momentum scale at the switch, sqrt(2 N E_ref) (physical units: / S).
+    r.momentum = std::sqrt(P[0] * P[0] + P[1] * P[1] + P[2] * P[2]) / S_ /
+                 std::sqrt(static_cast<double>(N_) * 2.0 * E_ref_);
     if (r.momentum > 1e-12) r.problems.push_back(fmt::format("total momentum {:.3g} (relative) != 0", r.momentum));
     r.energy_error = std::max(last_energy_error_, E > 0 ? std::abs(E - E_book_) / E : 0.0);
     if (r.energy_error > 1e-9)

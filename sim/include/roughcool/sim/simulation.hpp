@@ -62,7 +62,7 @@ struct Observables {
 /// Result of check_invariants(): empty `problems` means all hold.
 struct InvariantReport {
   double min_distance = 0;              ///< smallest centre distance found (diameter 1)
-  double momentum = 0;                  ///< |sum v| / sqrt(N 2E): relative total momentum
+  double momentum = 0;                  ///< |sum v_phys| / sqrt(2 N E_phys(switch)): relative total momentum
   double energy_error = 0;              ///< |E - E_bookkept| / E since the last synchronisation
   std::vector<std::string> problems;
   bool ok() const { return problems.empty(); }
