@@ -195,15 +195,18 @@ class Engine {
   int wrap(int c) const { return c < 0 ? c + nc_ : (c >= nc_ ? c - nc_ : c); }
   double min_image(double d) const { return d > halfL_ ? d - L_ : (d < -halfL_ ? d + L_ : d); }
 
-  void cell_insert(std::int32_t i, int c) {
+  // Cells are addressed as (x, row = z nc + y); c = row nc + x. No integer division on the event path.
+  void cell_insert(std::int32_t i, const std::int16_t cc[3]) {
+    const int x = cc[0], row = cc[2] * nc_ + cc[1], c = row * nc_ + x;
     slot_[i].cell = c;
-    occ_[static_cast<std::size_t>(c / nc_) * words_ + ((c % nc_) >> 6)] |= std::uint64_t{1} << ((c % nc_) & 63);
+    occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] |= std::uint64_t{1} << (x & 63);
     cprev_[i] = -1;
     body_[i].cnext = head_[c];
     if (head_[c] >= 0) cprev_[head_[c]] = i;
     head_[c] = i;
   }
-  void cell_remove(std::int32_t i) {
+  void cell_remove(std::int32_t i, const std::int16_t cc[3]) {
+    const int x = cc[0], row = cc[2] * nc_ + cc[1];
     const int c = slot_[i].cell;
     const std::int32_t nx = body_[i].cnext;
     if (cprev_[i] >= 0)
@@ -212,7 +215,7 @@ class Engine {
       head_[c] = nx;
     if (nx >= 0) cprev_[nx] = cprev_[i];
     if (head_[c] < 0)
-      occ_[static_cast<std::size_t>(c / nc_) * words_ + ((c % nc_) >> 6)] &= ~(std::uint64_t{1} << ((c % nc_) & 63));
+      occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] &= ~(std::uint64_t{1} << (x & 63));
   }
 
   // ---------------------------------------------------------------- prediction (const)
@@ -393,6 +396,7 @@ class Engine {
     Slot& s = slot_[i];
     move_to_now(b);
     const int d = s.cross_dim(), dir = b.v[d] > 0 ? 1 : -1;
+    const std::int16_t old_cc[3] = {s.cc[0], s.cc[1], s.cc[2]};
     int c = s.cc[d] + dir;
     if (c == nc_) {
       c = 0;
@@ -402,8 +406,8 @@ class Engine {
       b.r[d] += L_;
     }
     s.cc[d] = static_cast<std::int16_t>(c);
-    cell_remove(i);
-    cell_insert(i, cell_index(s.cc));
+    cell_remove(i, old_cc);
+    cell_insert(i, s.cc);
     if (s.partner >= 0 && body_[s.partner].count != s.pcount)
       predict_collisions_full(i);
     else
@@ -475,7 +479,7 @@ class Engine {
     words_ = (static_cast<std::size_t>(nc_) + 63) / 64;
     occ_.assign(static_cast<std::size_t>(nc_) * nc_ * words_, 0);
     // Insert in reverse index order so every cell list runs in increasing index order.
-    for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), cell_index(slot_[k].cc));
+    for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), slot_[k].cc);
     for (std::size_t i = 0; i < N_; ++i) {
       predict_collisions_full(static_cast<std::int32_t>(i));
       predict_crossing(static_cast<std::int32_t>(i));
@@ -551,10 +555,10 @@ class Engine {
   // ---------------------------------------------------------------- driving
   Simulation::Stop advance(double tau_stop, std::uint64_t max_coll) {
     std::uint64_t done = 0;
+    const double t_stop = (tau_stop / nu_ - tphys0_) / S_;  // fixed until the next synchronisation point
     for (;;) {
       if (done >= max_coll) return Simulation::Stop::collisions;
       const std::int32_t i = queue_.top();
-      const double t_stop = (tau_stop / nu_ - tphys0_) / S_;
       if (i < 0 || !(queue_.key(i) <= t_stop)) return Simulation::Stop::time;
       at_sync_ = false;
       Slot& s = slot_[i];
