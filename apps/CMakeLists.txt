@@ -2,6 +2,14 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  cmd_cool.cpp
+  cmd_fig7.cpp
+  cmd_rates.cpp
+  cmd_ratio.cpp
+  cmd_mu1.cpp
+  cmd_phase.cpp
+  cmd_fig5.cpp
+  cmd_fig6.cpp
   cmd_sim.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
