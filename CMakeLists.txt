@@ -18,6 +18,7 @@ option(ROUGHCOOL_BUILD_APPS "Build the roughcool command line tool" ON)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(roughcoolDependencies)
 include(GNUInstallDirs)
+include(roughcoolLibrary)
 
 add_subdirectory(theory)
 add_subdirectory(sim)

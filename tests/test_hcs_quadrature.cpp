@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+
+#include "rates_test_support.hpp"
 #include <cmath>
 #include <numbers>
 
@@ -12,18 +14,10 @@
 #include "roughcool/theory/error.hpp"
 
 using namespace roughcool;
+using roughcool::test::make;
+using roughcool::test::max_abs;
 
 namespace {
-
-Material make(double eps, double mu, double beta0, double beta_min = -1.0, double q = 0.4) {
-  Material m;
-  m.eps = eps;
-  m.mu = mu;
-  m.beta0 = beta0;
-  m.beta_min = beta_min;
-  m.q = q;
-  return m;
-}
 
 const double alphas[] = {0.0, 1e-9, 1e-3, 0.25, 1.0, 7.5, 1e3, 1e6, 1e9, 1e12};
 

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <catch2/catch.hpp>
+
+#include "rates_test_support.hpp"
 #include <cmath>
 #include <sstream>
 
@@ -13,20 +15,10 @@
 #include "roughcool/theory/random.hpp"
 
 using namespace roughcool;
+using roughcool::test::make;
+using roughcool::test::max_abs;
 
 namespace {
-
-Material make(double eps, double mu, double beta0, double beta_min = -1.0, double q = 0.4) {
-  Material m;
-  m.eps = eps;
-  m.mu = mu;
-  m.beta0 = beta0;
-  m.beta_min = beta_min;
-  m.q = q;
-  return m;
-}
-
-double max_abs(const RateTerms& t) { return std::max({std::abs(t.normal), std::abs(t.production), std::abs(t.friction)}); }
 
 std::string describe(const Material& m, double alpha) {
   std::ostringstream s;
