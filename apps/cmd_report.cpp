@@ -6,6 +6,8 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/version.hpp"
 #include "roughcool/compare/report.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -17,6 +19,7 @@ struct ReportArgs {
   compare::ReportConfig config;
   std::string scene = "fig2";
   bool no_plots = false;
+  bool json = false;
 };
 
 // The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
@@ -49,6 +52,24 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
   compare::Report report(c);
   report.run();
   const auto& last = report.comparison().back();
+  if (a.json) {
+    nlohmann::ordered_json meta{{"program", "roughcool"}, {"version", roughcool::version}, {"command", "report"},
+                                {"scene", a.scene}, {"eps", m.eps}, {"mu", json_number(m.mu)}, {"beta0", m.beta0},
+                                {"beta_min", m.beta_min}, {"q", m.q}, {"N", c.N}, {"phi", c.phi}, {"tc", c.tc},
+                                {"tau_max", c.tau_max}, {"replicas", c.replicas}, {"seed", c.seed}};
+    nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
+    for (const auto& z : report.asymptotic().zeros) zeros.push_back(z.k);
+    print_json(Metadata{meta}, {{"report", c.out_dir + "/report.md"},
+                                {"phase", m.beta_min > -1 ? "haff (floor)" : to_string(report.asymptotic().phase)},
+                                {"k", zeros},
+                                {"tau", last.tau},
+                                {"T_sim", last.T_sim}, {"T_se", last.T_se}, {"T_theory", last.T_theory},
+                                {"R_sim", last.R_sim}, {"R_se", last.R_se}, {"R_theory", last.R_theory},
+                                {"spin_kurtosis", report.spin().kurtosis_component},
+                                {"spin_top1_energy_share", report.spin().top1_energy_fraction},
+                                {"collisions", report.collisions()}});
+    return;
+  }
   std::cout << fmt::format(
       "roughcool report {}: eps={} mu={} beta0={} | theory phase: {}\n"
       "  tau = {:.4g}: T sim/theory = {:.4f}, R sim/theory = {:.4f}; spin kurtosis {:.3g} (Gaussian 3), "
@@ -81,6 +102,8 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
   c->add_option("--seed", args->config.seed, "random seed of the simulations")->capture_default_str();
   c->add_option("--bins", args->config.histogram_bins, "bins of the ln|omega| histogram")->capture_default_str();
   c->add_option("-o,--out", args->config.out_dir, "output directory (default report-SCENE)");
+  c->add_flag("--json", args->json, "print one JSON object on stdout (parameters, version, key results) "
+                                    "instead of the summary");
   c->add_flag("--no-plots", args->no_plots, "write the gnuplot scripts but do not run gnuplot");
   c->callback([args, c] { run_report(*args, *c); });
 }};

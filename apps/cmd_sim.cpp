@@ -25,6 +25,7 @@ struct SimOptions {
   double kappa = 0;
   int replicas = 1;
   int threads = 0;
+  bool json = false;
   std::string queue = "calendar";
   std::size_t N = 3250;
 };
@@ -132,7 +133,18 @@ void run_sim(SimOptions& o) {
   for (const auto& row : t.rows)
     for (double x : row)
       if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
-  write_table(meta, t, false, (std::filesystem::path(o.run.dir) / "timeseries.csv").string());
+  const std::string series = (std::filesystem::path(o.run.dir) / "timeseries.csv").string();
+  write_table(meta, t, false, series);
+  if (o.json) {
+    const auto& last = t.rows.back();
+    nlohmann::ordered_json result;
+    result["timeseries"] = series;
+    result["columns"] = t.columns;
+    nlohmann::ordered_json final_row = nlohmann::ordered_json::array();
+    for (double x : last) final_row.push_back(json_number(x));
+    result["final"] = final_row;
+    print_json(meta, result);
+  }
 }
 
 RegisterCommand reg{"sim", [](CLI::App& parent) {
@@ -181,6 +193,7 @@ RegisterCommand reg{"sim", [](CLI::App& parent) {
   c->add_option("--checkpoint-every", o->run.checkpoint_seconds,
                 "seconds of wall time between checkpoints (0 = at every synchronisation point)")
       ->capture_default_str();
+  c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
   c->add_flag("--resume", o->run.resume, "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run)");
   c->add_option("--queue", o->queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)")
       ->check(CLI::IsMember({"calendar", "heap"}))

@@ -135,3 +135,4 @@ roughcool_cli_test(report_bad_replicas 2 "replicas = 0 is out of range" report -
 roughcool_cli_test(report_bad_eps 2 "eps = 2 is out of range" report --eps 2)
 roughcool_cli_test(derive_fig2 0 "steps agree within their tolerance" derive --samples 100000)
 roughcool_cli_test(derive_bad_ratio 2 "ratio = -1 is out of range" derive --ratio -1)
+roughcool_cli_test(report_json 0 "\"T_theory\":" report --N 400 --tau-max 0.5 --replicas 1 --no-plots --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_json)
