@@ -11,6 +11,7 @@ add_executable(roughcool
   cmd_fig5.cpp
   cmd_fig6.cpp
   cmd_sim.cpp
+  cmd_dsmc.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,6 +1,11 @@
 #include "cli_common.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 
 #include "roughcool/theory/error.hpp"
 
@@ -48,6 +53,19 @@ void require_increasing(const std::string& name, const std::vector<double>& valu
     if (i > 0 && !(values[i] > values[i - 1]))
       throw InvalidParameter(name, "strictly increasing values", values[i]);
   }
+}
+
+void prepare_output_directory(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw InputError(fmt::format("cannot create output directory '{}'", dir));
+  const std::string probe = (std::filesystem::path(dir) / ".roughcool-write-test.tmp").string();
+  {
+    std::ofstream out(probe);
+    if (!(out << "x")) throw InputError(fmt::format("output directory '{}' is not writable", dir));
+  }
+  std::remove(probe.c_str());
 }
 
 }  // namespace roughcool::app

@@ -31,5 +31,7 @@ struct OutputOptions {
 void require_range(const std::string& name, double value, double lo, double hi, const std::string& allowed);
 /// Strictly increasing, finite list.
 void require_increasing(const std::string& name, const std::vector<double>& values);
+/// Creates `dir` if needed and checks that a file can be written there; InputError otherwise.
+void prepare_output_directory(const std::string& dir);
 
 }  // namespace roughcool::app

@@ -54,19 +54,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_, last_{};
 };
 
-void prepare_directory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(fmt::format("cannot create output directory '{}'", dir));
-  const std::string probe = (std::filesystem::path(dir) / ".roughcool-write-test.tmp").string();
-  {
-    std::ofstream out(probe);
-    if (!(out << "x")) throw InputError(fmt::format("output directory '{}' is not writable", dir));
-  }
-  std::remove(probe.c_str());
-}
-
 void run_sim(SimOptions& o) {
   o.p.N = o.N;
   o.p.material = o.mat.get();
@@ -75,7 +62,7 @@ void run_sim(SimOptions& o) {
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
-  prepare_directory(o.run.dir);
+  prepare_output_directory(o.run.dir);
 
   ProgressBar bar;
   const auto results = sim::run_replicas(o.p, o.run, o.replicas, o.threads, [&](double f) { bar(f); });

@@ -14,3 +14,4 @@ target_compile_features(bench_phase PRIVATE cxx_std_20)
 
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE roughcool::sim fmt::fmt)
+roughcool_add_bench(bench_dsmc roughcool::sim fmt::fmt)

@@ -3,6 +3,7 @@ add_library(roughcool_sim
   src/simulation.cpp
   src/snapshot.cpp
   src/run.cpp
+  src/dsmc.cpp
 )
 add_library(roughcool::sim ALIAS roughcool_sim)
 set_target_properties(roughcool_sim PROPERTIES EXPORT_NAME sim OUTPUT_NAME roughcool_sim)

@@ -117,3 +117,15 @@ roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
 add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
 set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
+roughcool_add_test(test_dsmc SOURCES test_dsmc.cpp LIBS roughcool::sim)
+add_test(NAME cli_dsmc COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsmc.cmake)
+set_tests_properties(cli_dsmc PROPERTIES TIMEOUT 120)
+# roughcool dsmc: bad input is one line and exit code 2.
+roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_tau_max_0 2 "tau-max = 0 is out of range" dsmc --tau-max 0 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_replicas_0 2 "replicas = 0 is out of range" dsmc --replicas 0 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_eps_range 2 "eps = 1.5 is out of range" dsmc --eps 1.5 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_R0_negative 2 "R0 = -1 is out of range" dsmc --R0 -1 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_cohesion_negative 2 "cohesion = -1 is out of range" dsmc --cohesion -1 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
+roughcool_cli_test(dsmc_unwritable 2 "output directory" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)

@@ -1,0 +1,110 @@
+// roughcool dsmc: DSMC of the homogeneous Boltzmann-Enskog equation of rough spheres, see docs/dsmc.md.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "output.hpp"
+#include "roughcool/sim/dsmc.hpp"
+#include "roughcool/theory/error.hpp"
+
+namespace roughcool::app {
+namespace {
+
+struct DsmcCliOptions {
+  MaterialOptions mat;
+  sim::DsmcParams p;
+  sim::RunOptions run;
+  double kappa = 0;
+  int replicas = 1;
+  int threads = 0;
+  std::size_t N = 20000;
+};
+
+void run_dsmc_cmd(DsmcCliOptions& o) {
+  o.p.N = o.N;
+  o.p.material = o.mat.get();
+  o.p.cohesion.kappa = o.kappa;
+  o.run.checkpoints = false;
+  if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
+  sim::validate(o.p);
+  sim::validate(o.run);
+  prepare_output_directory(o.run.dir);
+
+  const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
+
+  Metadata meta = Metadata::for_command("dsmc");
+  meta.material(o.p.material)
+      .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31); spatially "
+                    "homogeneous Boltzmann-Enskog equation (molecular chaos)")
+      .set("method", "DSMC (homogeneous Boltzmann-Enskog)")
+      .set("scheme", "Bird time counter; pair rate C max(0,-v12.n), C = 3 sqrt(pi)/(4(N-1)); strict majorant "
+                     "w_max = 2 max|v_i|; Lambert-law normals; velocity rescaling every epoch")
+      .set("N", o.p.N)
+      .set("R0", o.p.R0)
+      .set("cohesion_kappa", o.p.cohesion.kappa)
+      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
+      .set("epoch_collisions_per_particle", o.p.epoch)
+      .set("tau_max", o.run.tau_max)
+      .set("points_per_decade", o.run.points_per_decade)
+      .set("tau_first", o.run.tau_first)
+      .set("seed", o.p.seed)
+      .set("replicas", o.replicas)
+      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n0 g(a): (3/4) sqrt(T) collisions "
+                             "per particle per unit tau; T_tr(0) = 1 is the Maxwellian start")
+      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
+  std::uint64_t coll = 0;
+  for (const auto& r : results) coll += r.collisions;
+  meta.set("collisions", coll);
+
+  Table t;
+  if (o.replicas == 1) {
+    t.columns = {"tau", "T", "R", "collisions_per_particle"};
+    for (const auto& r : results[0].rows) t.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
+  } else {
+    t.columns = {"tau", "T", "T_se", "R", "R_se", "collisions_per_particle", "collisions_per_particle_se"};
+    t.rows = sim::replica_means(results);
+    meta.set("statistics", "mean over replicas and standard error (sample sd / sqrt(M))");
+  }
+  for (const auto& row : t.rows)
+    for (double x : row)
+      if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
+  write_table(meta, t, false, (std::filesystem::path(o.run.dir) / "series.csv").string());
+}
+
+RegisterCommand reg{"dsmc", [](CLI::App& parent) {
+  auto o = std::make_shared<DsmcCliOptions>();
+  auto* c = parent.add_subcommand(
+      "dsmc", "direct simulation Monte Carlo of the spatially homogeneous Boltzmann-Enskog equation of rough "
+              "spheres: free cooling from a Maxwellian without positions (no clustering, exact molecular chaos, "
+              "non-Gaussian velocities allowed); writes OUT/series.csv");
+  o->mat.add_to(*c);
+  c->add_option("--N", o->N, "number of simulated particles (>= 2); statistical errors scale as 1/sqrt(N)")
+      ->capture_default_str();
+  c->add_option("--R0", o->p.R0, "initial rotational temperature T_rot(0)/T_tr(0) (Maxwellian spins), >= 0")
+      ->capture_default_str();
+  c->add_option("--cohesion", o->kappa,
+                "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5); 0 = plain Coulomb friction")
+      ->capture_default_str();
+  c->add_option("--tau-max", o->run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
+  c->add_option("--seed", o->p.seed, "random seed (replica k uses stream id k)")->capture_default_str();
+  c->add_option("--replicas", o->replicas,
+                "independent replicas (stream ids 0..M-1); M > 1 writes means and standard errors")
+      ->capture_default_str();
+  c->add_option("--threads", o->threads, "threads for replicas (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  c->add_option("--out", o->run.dir, "output directory (series.csv, snapshots)")->required();
+  c->add_option("--snapshot-tau", o->run.snapshot_tau,
+                "write all (v, omega) at these tau values (binary format of roughcool sim, docs/sim.md)")
+      ->delimiter(',');
+  c->add_option("--points-per-decade", o->run.points_per_decade, "time-series points per decade of tau")
+      ->capture_default_str();
+  c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
+  c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
+  c->callback([o] { run_dsmc_cmd(*o); });
+}};
+
+}  // namespace
+}  // namespace roughcool::app

@@ -1,0 +1,102 @@
+#pragma once
+// Direct simulation Monte Carlo (Bird's time-counter scheme) of the spatially homogeneous Boltzmann-Enskog
+// equation of rough spheres (Herbst, Huthmann & Zippelius 2000, Eqs. (3)-(7), cohesion Eq. (31)).
+// No positions: molecular chaos is exact as N -> inf, there is no clustering and no inelastic collapse, and the
+// velocity distribution is free to become non-Gaussian. This separates the Gaussian-closure error of the theory
+// (Eq. (18)) from the finite-density effects of the event-driven simulation. Algorithm, rate constant and units:
+// docs/dsmc.md.
+//
+// Units: a = m = 1; velocities in units of sqrt(T_tr(0)); tau = nu sqrt(T_tr(0)) t with the spec's
+// nu = (16/3) sqrt(pi/m) a^2 n0 g(a), so a particle collides (3/4) sqrt(T) times per unit tau (Enskog).
+// The engine stores v_sim = S v_phys (S = cumulative rescaling factor) so numbers stay O(1) over any number of
+// decades of cooling. The t_c model of the event-driven simulation has no meaning here (no positions, no
+// collapse) and is not offered.
+#include <cstdint>
+#include <vector>
+
+#include "roughcool/sim/run.hpp"
+#include "roughcool/theory/collision.hpp"
+#include "roughcool/theory/material.hpp"
+#include "roughcool/theory/random.hpp"
+
+namespace roughcool::sim {
+
+struct DsmcParams {
+  std::size_t N = 20000;      ///< simulated particles, >= 2
+  Material material;
+  Cohesion cohesion;          ///< kappa in units of sqrt(T_tr(0))^(6/5); converted with the scale at every rescale
+  double R0 = 0.0;            ///< initial T_rot / T_tr(0) (Maxwellian angular velocities), >= 0
+  double epoch = 1.0;         ///< collisions per particle between rescalings (and exact majorant recomputations)
+  std::uint64_t seed = 1;     ///< RandomStream(seed, stream)
+  std::uint64_t stream = 0;   ///< replica id
+};
+
+/// Throws InvalidParameter for the first parameter out of range.
+void validate(const DsmcParams& p);
+
+/// Pair rate constant C of the kernel C max(0, -v12.n) (n uniform on the sphere), in units of tau:
+/// C = 3 sqrt(pi) / (4 (N - 1)), so that each particle collides (3/4) sqrt(T) times per unit tau (docs/dsmc.md).
+double dsmc_rate_constant(std::size_t N);
+
+/// One DSMC system.
+class Dsmc {
+ public:
+  /// Maxwellian start: T_tr = 1 and T_rot = R0 exactly about the means, zero total momentum.
+  explicit Dsmc(const DsmcParams& p);
+
+  const DsmcParams& params() const noexcept { return p_; }
+
+  /// Processes candidate pairs until the next candidate's time would exceed tau_stop (the state is then the
+  /// state at tau_stop: it only changes at collisions).
+  void run_to_tau(double tau_stop);
+  /// Exactly n more collisions (accepted candidates).
+  void run_collisions(std::uint64_t n);
+
+  double tau() const noexcept { return tau_; }
+  std::uint64_t collisions() const noexcept { return collisions_; }
+  std::uint64_t candidates() const noexcept { return candidates_; }
+  double scale() const noexcept { return S_; }
+
+  /// Physical (units T_tr(0)) temperatures about the mean velocity / angular velocity (I/m per axis for T_rot).
+  double T_tr() const;
+  double T_rot() const;
+  /// Total kinetic energy (translation + rotation) and total momentum, physical units.
+  double energy() const;
+  Vec3 momentum() const;
+  /// Energy bookkept from CollisionOutcome::energy_change since the start (physical units), for checks.
+  double energy_change_bookkept() const noexcept { return dE_book_; }
+
+  /// Velocities and angular velocities in engine (scaled) units, 3N each: physical = value / scale().
+  const std::vector<double>& v() const noexcept { return v_; }
+  const std::vector<double>& w() const noexcept { return w_; }
+
+ private:
+  void rescale();
+  void collide_candidate();
+  void new_segment();
+  std::size_t index(std::size_t n);
+
+  DsmcParams p_;
+  RandomStream rng_;
+  CollisionRule rule_;
+  std::vector<double> v_, w_;
+  double inertia_;            // I = q a^2 / 4
+  double S_ = 1.0;            // v_sim = S v_phys
+  double w_max_ = 0;          // majorant of |v_i - v_j| over all pairs (engine units)
+  double dtau_ = 0;           // physical tau per candidate in the current segment
+  double tau_seg_ = 0;        // tau at the start of the current segment
+  std::uint64_t seg_k_ = 0;   // candidates in the current segment: tau = tau_seg + seg_k * dtau exactly
+  double tau_ = 0;
+  std::uint64_t collisions_ = 0, candidates_ = 0, next_rescale_ = 0;
+  double dE_book_ = 0;
+};
+
+/// One replica to opts.tau_max on the time grid of tau_grid(opts), with snapshots (sim/snapshot.hpp format) in
+/// opts.dir. Checkpoints and resume are not supported (runs are short); opts.resume throws InvalidParameter.
+RunResult run_dsmc(const DsmcParams& p, const RunOptions& opts);
+
+/// M replicas with stream ids p.stream + 0..M-1 on `threads` threads (0 = all cores); replica k writes snapshots
+/// into dir/replica_k when M > 1. Results come back in replica order: output does not depend on threads.
+std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const RunOptions& opts, int replicas, int threads = 0);
+
+}  // namespace roughcool::sim

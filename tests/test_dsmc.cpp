@@ -1,0 +1,218 @@
+// Tests of the homogeneous DSMC (sim/dsmc.hpp). Reference values come from independent routes: Haff's law
+// (exact for smooth spheres under the Gaussian closure) with the first Sonine correction of van Noije & Ernst,
+// conservation laws, equipartition, the closed-form rates of Eq. (18) (where the Gaussian closure is exact, at a
+// Maxwellian start) and the integrated theory. Statistical tolerances are multiples of measured standard errors.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "roughcool/sim/dsmc.hpp"
+#include "roughcool/theory/cooling.hpp"
+#include "roughcool/theory/hcs_rates.hpp"
+
+using namespace roughcool;
+using namespace roughcool::sim;
+
+namespace {
+Material material(double eps, double mu, double beta0) {
+  Material m;
+  m.eps = eps;
+  m.mu = mu;
+  m.beta0 = beta0;
+  return m;
+}
+RunOptions grid(double tau_max, int ppd = 5, double tau_first = 1.0) {
+  RunOptions o;
+  o.tau_max = tau_max;
+  o.points_per_decade = ppd;
+  o.tau_first = tau_first;
+  o.checkpoints = false;
+  return o;
+}
+// First Sonine coefficient of the HCS of smooth inelastic spheres in d = 3, van Noije & Ernst, Granular Matter 1,
+// 57 (1998), Eq. (29): a2 = 16 (1-e)(1-2e^2) / (9 + 24 d - e (41 - 8 d) + 30 (1-e) e^2).
+double sonine_a2(double e) {
+  const double d = 3;
+  return 16 * (1 - e) * (1 - 2 * e * e) / (9 + 24 * d - e * (41 - 8 * d) + 30 * (1 - e) * e * e);
+}
+}  // namespace
+
+TEST_CASE("rate constant: elastic smooth spheres collide 3/4 times per particle per unit tau") {
+  DsmcParams p;
+  p.N = 20000;
+  p.material = material(1.0, 0.0, 0.5);
+  p.seed = 11;
+  Dsmc d(p);
+  d.run_to_tau(20.0);
+  const double cpp = 2.0 * static_cast<double>(d.collisions()) / static_cast<double>(p.N);
+  // Enskog: (3/4) sqrt(T) per unit tau, T = 1 exactly (elastic). 1.5e5 collisions: relative sd ~ 1/sqrt(1.5e5)
+  // = 0.26%; 1% is ~4 sd. The zero-momentum constraint changes the rate by O(1/N) = 5e-5 only.
+  CHECK(cpp == Approx(15.0).epsilon(0.01));
+  CHECK(d.T_tr() == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("smooth inelastic spheres follow Haff's law with the Sonine correction") {
+  const double eps = 0.9;
+  DsmcParams p;
+  p.N = 20000;
+  p.material = material(eps, 0.0, 0.5);
+  p.seed = 5;
+  const auto res = run_dsmc_replicas(p, grid(1000.0, 2, 10.0), 4, 1);
+  const auto m = replica_means(res);
+  const double a2 = sonine_a2(eps);  // -0.0146: the HCS is slightly non-Gaussian
+  for (const auto& row : m) {
+    const double tau = row[0], T = row[1], se = row[2];
+    if (tau < 100) continue;
+    const double haff = std::pow(1 + (1 - eps * eps) * tau / 8, -2);
+    // Cooling rate zeta = zeta0 (1 + 3 a2 / 16) (van Noije & Ernst Eq. (30)); at late times T ~ zeta^-2 tau^-2,
+    // so T/T_Haff -> (1 + 3 a2/16)^-2 = 1.0055. Tolerance: 4 standard errors plus 0.2% for the O(a2^2) terms and
+    // the transient of ~ 5 collisions per particle in which a2 builds up from 0 (at most 3 a2/16 * 2 * 5/100).
+    const double corrected = std::pow(1 + (1 + 3 * a2 / 16) * (1 - eps * eps) * tau / 8, -2);
+    INFO("tau " << tau << " T " << T << " se " << se << " Haff " << haff << " corrected " << corrected);
+    CHECK(std::abs(T / corrected - 1) < 4 * se / T + 2e-3);
+    // And the plain Gaussian Haff law holds to the size of the correction: 2 * 3|a2|/16 = 0.55%, plus statistics.
+    CHECK(std::abs(T / haff - 1) < 2 * 3 * std::abs(a2) / 16 + 4 * se / T + 2e-3);
+    CHECK(row[3] == 0.0);  // smooth: no rotation ever produced
+  }
+}
+
+TEST_CASE("elastic perfectly rough spheres conserve energy and reach equipartition") {
+  DsmcParams p;
+  p.N = 20000;
+  p.material = material(1.0, infinity, 1.0);
+  p.seed = 3;
+  Dsmc d(p);
+  const double E0 = d.energy();
+  d.run_to_tau(40.0);  // 30 collisions per particle
+  // Energy: conserved by the rule to rounding; 3e5 collisions and rescalings, each exact to ~1e-16.
+  CHECK(std::abs(d.energy() / E0 - 1) < 1e-11);
+  CHECK(std::abs(d.energy_change_bookkept()) < 1e-11 * E0);
+  // Equipartition: T + R = 1 (energy) and T = R; fluctuations of T about 1/2 are ~ sqrt(2/(3N)) / 2 = 0.3%,
+  // and the relaxation time is ~ 1 collision per particle (e^-30 left): 2% is many sd.
+  CHECK(d.T_tr() == Approx(0.5).epsilon(0.02));
+  CHECK(d.T_rot() == Approx(0.5).epsilon(0.02));
+  // T + R is the energy per particle up to the mean spin, which is not conserved (only total angular momentum,
+  // including the orbital part that the homogeneous gas does not carry): its square is ~ R/N = 2.5e-5 relative.
+  CHECK(d.T_tr() + d.T_rot() == Approx(1.0).epsilon(1e-4));
+}
+
+TEST_CASE("initial slopes from a Maxwellian agree with the closed-form rates of Eq. (18)") {
+  const Material m = material(0.9, 0.5, 0.5);
+  for (const double R0 : {0.0, 1.0}) {
+    DsmcParams p;
+    p.N = 20000;
+    p.material = m;
+    p.R0 = R0;
+    p.seed = 17;
+    const double tau1 = 0.2;
+    RunOptions o = grid(tau1, 1, tau1);
+    const auto res = run_dsmc_replicas(p, o, 16, 1);
+    const auto mean = replica_means(res);
+    const auto& last = mean.back();
+    REQUIRE(last[0] == tau1);
+    const double sT = (last[1] - 1.0) / tau1, sT_se = last[2] / tau1;
+    const double sR = (last[3] - R0) / tau1, sR_se = last[4] / tau1;
+    // Gaussian closure: exact at the Maxwellian start; a2 of the DSMC grows only at O(tau) from 0.
+    const ReducedRates r = hcs_reduced_rates(m, R0 / m.q);
+    // The chord over [0, tau1] differs from the tangent by tau1/2 * d2T/dtau2 (4-6% here: the rotational rates
+    // change fast while R relaxes); we compare with the chord of the integrated closed form (cool()), which
+    // removes that curvature but keeps the closed-form rates as the only input.
+    const std::vector<double> taus{0.0, tau1};
+    CoolingOptions co;
+    const auto th = cool(m, 1.0, R0, taus, co);
+    const double cT = (th.points[1].T - 1.0) / tau1, cR = (th.points[1].R - R0) / tau1;
+    INFO("R0 " << R0 << " DSMC dT " << sT << " +- " << sT_se << " dR " << sR << " +- " << sR_se << " closed a_T "
+               << r.trans << " a_R " << r.rot << " chord " << cT << " " << cR);
+    // 4 standard errors (16 replicas) plus 0.5% of the slope for the O(tau1) growth of non-Gaussianity.
+    CHECK(std::abs(sT - cT) < 4 * sT_se + 5e-3 * std::abs(cT));
+    CHECK(std::abs(sR - cR) < 4 * sR_se + 5e-3 * std::abs(cR));
+    // The tangent itself: the chord must lie between the rates at tau = 0 and those of cool() at tau1 (the rates
+    // are monotonic over this short interval), a check of the curvature argument.
+    const HcsRates r1 = hcs_rates(m, th.points[1].T, th.points[1].R);
+    const auto between = [](double x, double a, double b, double slack) {
+      return x >= std::min(a, b) - slack && x <= std::max(a, b) + slack;
+    };
+    CHECK(between(sT, r.trans, r1.dT_dtau, 4 * sT_se));
+    CHECK(between(sR, r.rot, r1.dR_dtau, 4 * sR_se));
+  }
+}
+
+TEST_CASE("the Fig. 2 scene follows the theory's cooling curve") {
+  const Material m = material(0.9, 0.5, 0.5);
+  DsmcParams p;
+  p.N = 20000;
+  p.material = m;
+  p.seed = 23;
+  const auto res = run_dsmc_replicas(p, grid(1000.0, 1, 1.0), 2, 1);
+  const auto mean = replica_means(res);
+  std::vector<double> taus;
+  for (const auto& row : mean) taus.push_back(row[0]);
+  CoolingOptions co;
+  const auto th = cool(m, 1.0, 0.0, taus, co);
+  for (std::size_t k = 1; k < mean.size(); ++k) {
+    const double T = mean[k][1], R = mean[k][3];
+    INFO("tau " << taus[k] << " DSMC T " << T << " R " << R << " theory T " << th.points[k].T << " R "
+                << th.points[k].R);
+    // Tolerances: the Gaussian closure (Eq. (15)) neglects the non-Gaussian parts of the HCS distribution: the
+    // Sonine coefficients of rough spheres (a20, a02 and the translation-rotation correlation a11 ~ <v^2 w^2>) are
+    // of order 1e-2..1e-1 (Santos, Kremer & Garzo, PRE 81, 031304 (2010); Brilliantov et al., PRL 98, 128001
+    // (2007)) and shift the rotational rate, hence R, by several percent; T, set mostly by the normal part, by
+    // ~1%. Statistics of 2 x 2e4 particles add ~0.5%. So: T within 2%, R within 6%.
+    CHECK(T == Approx(th.points[k].T).epsilon(0.02));
+    CHECK(R == Approx(th.points[k].R).epsilon(0.06));
+  }
+}
+
+TEST_CASE("determinism: same seed gives identical series whatever the thread count") {
+  DsmcParams p;
+  p.N = 2000;
+  p.material = material(0.8, 0.3, 0.4);
+  p.cohesion.kappa = 0.1;
+  p.seed = 9;
+  const RunOptions o = grid(50.0, 5, 0.1);
+  const auto a = run_dsmc_replicas(p, o, 3, 1);
+  const auto b = run_dsmc_replicas(p, o, 3, 2);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    REQUIRE(a[k].rows.size() == b[k].rows.size());
+    for (std::size_t i = 0; i < a[k].rows.size(); ++i) {
+      CHECK(a[k].rows[i].T == b[k].rows[i].T);
+      CHECK(a[k].rows[i].R == b[k].rows[i].R);
+      CHECK(a[k].rows[i].collisions_per_particle == b[k].rows[i].collisions_per_particle);
+    }
+  }
+  // Different replicas (streams) differ.
+  CHECK(a[0].rows.back().T != a[1].rows.back().T);
+}
+
+TEST_CASE("momentum stays zero to rounding and tau keeps full precision over many decades") {
+  DsmcParams p;
+  p.N = 5000;
+  p.material = material(0.7, 0.4, 0.3);
+  p.seed = 2;
+  Dsmc d(p);
+  d.run_to_tau(1e6);
+  // Haff-like cooling over 6 decades: T ~ 1e-9 and the scale S ~ 3e4; the momentum relative to the thermal
+  // momentum sqrt(N 2E) is rounding: ~ sqrt(collisions) * 1e-16 ~ 1e-13.
+  const double rel = d.momentum().norm() / std::sqrt(static_cast<double>(p.N) * 2 * d.energy());
+  CHECK(rel < 1e-10);
+  CHECK(d.tau() == 1e6);
+  CHECK(d.T_tr() < 1e-6);
+  CHECK(d.scale() > 1e3);
+}
+
+TEST_CASE("bad parameters are rejected") {
+  DsmcParams p;
+  p.N = 1;
+  CHECK_THROWS_AS(Dsmc(p), InvalidParameter);
+  p.N = 10;
+  p.R0 = -1;
+  CHECK_THROWS_AS(Dsmc(p), InvalidParameter);
+  p.R0 = 0;
+  p.material.eps = 1.5;
+  CHECK_THROWS_AS(Dsmc(p), InvalidParameter);
+  p.material.eps = 0.9;
+  CHECK_THROWS_AS(run_dsmc_replicas(p, grid(1.0), 0), InvalidParameter);
+  CHECK_THROWS_AS(run_dsmc(p, grid(0.0)), InvalidParameter);
+}
