@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
       Material m;
       m.eps = 0.9;
       m.mu = model == 0 ? 0.0 : 0.5;
-      m.beta0 = model == 0 ? -1.0 : 0.5;
+      m.beta0 = 0.5;  // irrelevant for mu = 0 (no tangential impulse)
       const auto n = static_cast<std::uint64_t>(cpp * static_cast<double>(N) / 2);
       std::vector<double> rd, acc;
       for (int r = 0; r < repeats; ++r) {
