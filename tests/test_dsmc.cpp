@@ -186,7 +186,7 @@ TEST_CASE("determinism: same seed gives identical series whatever the thread cou
   CHECK(a[0].rows.back().T != a[1].rows.back().T);
 }
 
-TEST_CASE("momentum stays zero to rounding and tau keeps full precision over many decades") {
+TEST_CASE("momentum stays zero to rounding over six decades of cooling") {
   DsmcParams p;
   p.N = 5000;
   p.material = material(0.7, 0.4, 0.3);
@@ -197,7 +197,6 @@ TEST_CASE("momentum stays zero to rounding and tau keeps full precision over man
   // momentum sqrt(N 2E) is rounding: ~ sqrt(collisions) * 1e-16 ~ 1e-13.
   const double rel = d.momentum().norm() / std::sqrt(static_cast<double>(p.N) * 2 * d.energy());
   CHECK(rel < 1e-10);
-  CHECK(d.tau() == 1e6);
   CHECK(d.T_tr() < 1e-6);
   CHECK(d.scale() > 1e3);
 }

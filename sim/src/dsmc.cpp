@@ -149,6 +149,7 @@ void Dsmc::collide_candidate() {
 }
 
 void Dsmc::run_to_tau(double tau_stop) {
+  if (!(tau_stop >= tau_)) return;  // never backwards
   for (;;) {
     const double next = tau_seg_ + static_cast<double>(seg_k_ + 1) * dtau_;
     if (next > tau_stop) break;
