@@ -215,3 +215,27 @@ TEST_CASE("bad parameters are rejected") {
   CHECK_THROWS_AS(run_dsmc_replicas(p, grid(1.0), 0), InvalidParameter);
   CHECK_THROWS_AS(run_dsmc(p, grid(0.0)), InvalidParameter);
 }
+
+TEST_CASE("cohesion: the kappa conversion with the scale makes rescaling invisible") {
+  // Without rescaling (epoch huge: S stays 1, kappa is used in physical units as given) and with rescaling every
+  // collision per particle (kappa_sim = S^(6/5) kappa, S ~ 7 at tau = 100) the physics must be the same.
+  // mu = 0.1: sliding contacts dominate, where Eq. (31)'s kappa |g_n|^(-1/5) outweighs (1 + eps)|g_n|.
+  auto run = [](double epoch, double kappa) {
+    DsmcParams p;
+    p.N = 10000;
+    p.material = material(0.9, 0.1, 0.5);
+    p.cohesion.kappa = kappa;
+    p.epoch = epoch;
+    p.seed = 31;
+    return replica_means(run_dsmc_replicas(p, grid(100.0, 1, 100.0), 8, 1)).back();
+  };
+  const auto a = run(1.0, 0.3), b = run(1e6, 0.3);
+  INFO("rescaled T " << a[1] << " +- " << a[2] << " R " << a[3] << " +- " << a[4] << "; unscaled T " << b[1]
+                     << " +- " << b[2] << " R " << b[3] << " +- " << b[4]);
+  // 4 combined standard errors (8 replicas each; se ~ 0.3% of T). Sensitivity: kappa 0.45 instead of 0.3 (what
+  // a conversion with S^1 instead of S^(6/5) would roughly amount to at S ~ 7) lowers T at tau = 100 by 10%.
+  CHECK(std::abs(a[1] - b[1]) < 4 * std::hypot(a[2], b[2]));
+  CHECK(std::abs(a[3] - b[3]) < 4 * std::hypot(a[4], b[4]));
+  // And cohesion matters here at all: without it T is 28% higher (measured 0.0292 vs 0.0229).
+  CHECK(a[1] < 0.9 * run(1.0, 0.0)[1]);
+}
