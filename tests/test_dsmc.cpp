@@ -5,9 +5,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "roughcool/sim/dsmc.hpp"
+#include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
 
@@ -98,8 +101,12 @@ TEST_CASE("elastic perfectly rough spheres conserve energy and reach equipartiti
 }
 
 TEST_CASE("initial slopes from a Maxwellian agree with the closed-form rates of Eq. (18)") {
-  const Material m = material(0.9, 0.5, 0.5);
-  for (const double R0 : {0.0, 1.0}) {
+  // Fig. 2 material from rest and from R0 = 1, and a beta_min floor (Fig. 10 style) with mu = 0.2, R0 = 0.5.
+  Material floor = material(0.8, 0.2, 0.6);
+  floor.beta_min = 0.2;
+  const std::pair<Material, double> cases[] = {
+      {material(0.9, 0.5, 0.5), 0.0}, {material(0.9, 0.5, 0.5), 1.0}, {floor, 0.5}};
+  for (const auto& [m, R0] : cases) {
     DsmcParams p;
     p.N = 20000;
     p.material = m;
@@ -238,4 +245,33 @@ TEST_CASE("cohesion: the kappa conversion with the scale makes rescaling invisib
   CHECK(std::abs(a[3] - b[3]) < 4 * std::hypot(a[4], b[4]));
   // And cohesion matters here at all: without it T is 28% higher (measured 0.0292 vs 0.0229).
   CHECK(a[1] < 0.9 * run(1.0, 0.0)[1]);
+}
+
+TEST_CASE("snapshots are written in the sim/snapshot.hpp format and read back") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "roughcool_test_dsmc_snapshots";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  DsmcParams p;
+  p.N = 500;
+  p.material = material(0.9, 0.5, 0.5);
+  p.seed = 4;
+  RunOptions o = grid(30.0, 1, 1.0);
+  o.snapshot_tau = {5.0, 30.0};
+  o.dir = dir.string();
+  const RunResult r = run_dsmc(p, o);
+  REQUIRE(r.snapshots.size() == 2);
+  const Snapshot s = read_snapshot(r.snapshots[1]);
+  CHECK(s.N == 500);
+  CHECK(s.tau == 30.0);
+  CHECK(s.seed == 4);
+  // The header's temperatures are those of the series row at tau = 30, and they follow from the arrays.
+  CHECK(s.T_tr == r.rows.back().T);
+  double m[3] = {0, 0, 0}, t = 0;
+  for (std::size_t i = 0; i < s.N; ++i)
+    for (int d = 0; d < 3; ++d) m[d] += s.v_phys(i, d) / 500.0;
+  for (std::size_t i = 0; i < s.N; ++i)
+    for (int d = 0; d < 3; ++d) t += (s.v_phys(i, d) - m[d]) * (s.v_phys(i, d) - m[d]) / 1500.0;
+  CHECK(t == Approx(s.T_tr).epsilon(1e-12));
+  fs::remove_all(dir);
 }
