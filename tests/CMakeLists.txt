@@ -23,8 +23,11 @@ roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::t
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
 
-roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory)
+roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
+roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
+roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
+roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
 
 # Packaging: find_package(roughcool) from an installed tree.
 add_test(NAME package_consumer
@@ -57,6 +60,8 @@ roughcool_cli_test(cool_unparsable 2 "eps" cool --eps abc)
 roughcool_cli_test(cool_unknown_method 2 "method = euler is out of range" cool --method euler)
 roughcool_cli_test(cool_unknown_model 2 "model = exact is out of range" cool --model exact)
 roughcool_cli_test(cool_unwritable_output 2 "cannot write output file" cool --points 3 -o /nonexistent-dir/x.csv)
+roughcool_cli_test(cool_atol_range 2 "atol = -1 is out of range" cool --atol -1)
+roughcool_cli_test(cool_atol_recorded 0 "# atol_log_variables: 1e-09" cool --points 3 --atol 1e-9)
 roughcool_cli_test(cool_mu_inf 0 "# mu: inf" cool --mu inf --points 3)
 roughcool_cli_test(fig7_runs 0 "^mu,tau,T,R" fig7 --points 3 --mu-list 0.1,inf)
 roughcool_cli_test(fig7_empty_range 2 "tau-min" fig7 --tau-min 10 --tau-max 1)
@@ -110,6 +115,11 @@ add_test(NAME "cli: fig6 inf marker" COMMAND roughcool fig6 --points 3)
 set_tests_properties("cli: fig6 inf marker" PROPERTIES PASS_REGULAR_EXPRESSION "\n0,inf," FAIL_REGULAR_EXPRESSION "nan")
 add_test(NAME "cli: fig5" COMMAND roughcool fig5 --points 5)
 set_tests_properties("cli: fig5" PROPERTIES PASS_REGULAR_EXPRESSION "x,g\\(mu=" FAIL_REGULAR_EXPRESSION "nan")
+roughcool_cli_test(phase_vary_beta0 0 "^beta0,mu1,mu2" phase --vary beta0 --eps 0.9 --points 5)
+roughcool_cli_test(phase_vary_beta0_min_bad 2 "error:" phase --vary beta0 --beta0-min -1)
+roughcool_cli_test(phase_vary_beta0_range_empty 2 "error:" phase --vary beta0 --beta0-min 0.5 --beta0-max 0.2)
+roughcool_cli_test(phase_vary_bad 2 "error:" phase --vary mu)
+roughcool_cli_test(phase_fig5_eps_1_default_mu 2 "error:" fig5 --eps 1)
 
 roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
 roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
@@ -129,3 +139,11 @@ roughcool_cli_test(dsmc_eps_range 2 "eps = 1.5 is out of range" dsmc --eps 1.5 -
 roughcool_cli_test(dsmc_R0_negative 2 "R0 = -1 is out of range" dsmc --R0 -1 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
 roughcool_cli_test(dsmc_cohesion_negative 2 "cohesion = -1 is out of range" dsmc --cohesion -1 --tau-max 1 --out /tmp/roughcool-dsmc-bad)
 roughcool_cli_test(dsmc_unwritable 2 "output directory" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)
+
+# roughcool report (the quick-start job): runs, and rejects bad input with one line and exit code 2.
+roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --tau-max 1 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report)
+roughcool_cli_test(report_bad_scene 2 "scene = fig99 is out of range" report --scene fig99)
+roughcool_cli_test(report_bad_replicas 2 "replicas = 0 is out of range" report --replicas 0 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bad)
+roughcool_cli_test(report_bad_eps 2 "eps = 2 is out of range" report --eps 2)
+roughcool_cli_test(derive_fig2 0 "steps agree within their tolerance" derive --samples 100000)
+roughcool_cli_test(derive_bad_ratio 2 "ratio = -1 is out of range" derive --ratio -1)

@@ -13,10 +13,12 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "roughcool/theory/error.hpp"
@@ -99,6 +101,7 @@ struct CallContext {
 
   // Calls the user's rhs; returns 0 on success, 1 for a non-finite result, -1 if the rhs threw.
   int rhs(double t, const double* y, double* dydt) {
+    if (user_exception) return -1;  // already failed: do not call user code again while the solver unwinds
     ++rhs_evals;
     const std::size_t n = problem->dim;
     try {
@@ -122,6 +125,7 @@ struct CallContext {
 
   // Row-major Jacobian into `dfdy` (dim*dim); same return convention as rhs().
   int jacobian(double t, const double* y, double* dfdy) {
+    if (user_exception) return -1;
     ++jac_evals;
     const std::size_t n = problem->dim;
     try {
@@ -146,6 +150,7 @@ struct CallContext {
 };
 
 thread_local bool caching_enabled = true;
+thread_local bool cvode_tstop_at_outputs = false;
 
 // Emits y0 if the first output time is t0 itself (no solver can "step" a zero distance); returns the first index
 // still to be integrated to.
@@ -237,13 +242,16 @@ struct CvodeWorkspace {
   std::string last_message;
 
   CvodeWorkspace(OdeMethod m, std::size_t n);
-  ~CvodeWorkspace() {
+  ~CvodeWorkspace() { release(); }
+  void release() {
     if (mem) CVodeFree(&mem);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
     if (y) N_VDestroy(y);
     if (sunctx) SUNContext_Free(&sunctx);
+    mem = nullptr, LS = nullptr, A = nullptr, y = nullptr, sunctx = nullptr;
   }
+  void setup(OdeMethod m, std::size_t n);
   CvodeWorkspace(const CvodeWorkspace&) = delete;
   CvodeWorkspace& operator=(const CvodeWorkspace&) = delete;
 };
@@ -273,13 +281,30 @@ void cvode_error_handler(int error_code, const char* module, const char* functio
   ws->last_message = fmt::format("{}/{}: {}", module ? module : "", function ? function : "", msg ? msg : "");
 }
 
+// CVodeGetReturnFlagName returns a malloc'ed string the caller must free.
+std::string cvode_flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : fmt::format("flag {}", flag);
+  std::free(name);
+  return s;
+}
+
 void cvode_check(int flag, const char* what, CvodeWorkspace* ws = nullptr) {
   if (flag >= 0) return;
-  throw SolverFailure(fmt::format("CVODE setup: {} failed with {}{}{}", what, CVodeGetReturnFlagName(flag),
+  throw SolverFailure(fmt::format("CVODE setup: {} failed with {}{}{}", what, cvode_flag_name(flag),
                                   ws && !ws->last_message.empty() ? ": " : "", ws ? ws->last_message : ""));
 }
 
 CvodeWorkspace::CvodeWorkspace(OdeMethod m, std::size_t n) : method(m), dim(n), jac_row_major(n * n) {
+  try {
+    setup(m, n);
+  } catch (...) {
+    release();  // a throwing constructor runs no destructor
+    throw;
+  }
+}
+
+void CvodeWorkspace::setup(OdeMethod m, std::size_t n) {
   if (SUNContext_Create(nullptr, &sunctx) != 0) throw SolverFailure("CVODE setup: SUNContext_Create failed");
   y = N_VNew_Serial(static_cast<sunindextype>(n), sunctx);
   if (!y) throw SolverFailure("CVODE setup: N_VNew_Serial failed");
@@ -299,6 +324,16 @@ CvodeWorkspace::CvodeWorkspace(OdeMethod m, std::size_t n) : method(m), dim(n), 
   cvode_check(CVodeSetLinearSolver(mem, LS, A), "CVodeSetLinearSolver", this);
 }
 
+// Binds a call's context to a workspace for the duration of the call, also when it throws.
+template <class Workspace>
+struct CallBinding {
+  Workspace& ws;
+  CallBinding(Workspace& w, CallContext& c) : ws(w) { ws.call = &c; }
+  ~CallBinding() { ws.call = nullptr; }
+  CallBinding(const CallBinding&) = delete;
+  CallBinding& operator=(const CallBinding&) = delete;
+};
+
 template <class Workspace>
 struct WorkspaceCache {
   std::vector<std::unique_ptr<Workspace>> items;
@@ -307,8 +342,9 @@ struct WorkspaceCache {
       uncached = std::make_unique<Workspace>(m, n);
       return *uncached;
     }
+    // A workspace in use (call != nullptr: integrate() called from inside an rhs or observer) is skipped.
     for (auto& w : items)
-      if (w->method == m && w->dim == n) return *w;
+      if (w->method == m && w->dim == n && w->call == nullptr) return *w;
     items.push_back(std::make_unique<Workspace>(m, n));
     return *items.back();
   }
@@ -322,7 +358,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   CvodeWorkspace& ws = cvode_cache.get(o.method, p.dim, uncached);
   CallContext call;
   call.problem = &p;
-  ws.call = &call;
+  const CallBinding binding(ws, call);
   ws.last_message.clear();
   void* mem = ws.mem;
   const std::size_t n = p.dim;
@@ -340,12 +376,21 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   long steps_done = 0;
   auto fail = [&](int flag, double t_reached) {
     call.rethrow_user_exception();
-    throw SolverFailure(fmt::format("{}: {} at t = {:.10g}: {}{}", to_string(o.method), CVodeGetReturnFlagName(flag),
+    throw SolverFailure(fmt::format("{}: {} at t = {:.10g}: {}{}", to_string(o.method), cvode_flag_name(flag),
                                     t_reached, ws.last_message, call.nonfinite_note()));
   };
   for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
-    // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration.
+    // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration. With the budget
+    // spent, an output CVODE has already stepped past can still be interpolated; anything else fails.
+    if (steps_done >= o.max_steps) {
+      sunrealtype t_cur = t0;
+      CVodeGetCurrentTime(mem, &t_cur);
+      if (t_out[i] > t_cur)
+        throw SolverFailure(fmt::format("{}: max_steps = {} exceeded before t = {:.10g} (reached t = {:.10g})",
+                                        to_string(o.method), o.max_steps, t_out[i], t_cur));
+    }
     cvode_check(CVodeSetMaxNumSteps(mem, std::max(1L, o.max_steps - steps_done)), "CVodeSetMaxNumSteps", &ws);
+    if (cvode_tstop_at_outputs) cvode_check(CVodeSetStopTime(mem, t_out[i]), "CVodeSetStopTime", &ws);
     sunrealtype t_reached = t0;
     // CV_NORMAL: CVODE steps past t_out[i] (but never past tstop) and evaluates its Nordsieck interpolant at exactly
     // t_out[i]. The interpolant has the order of the current step, so its error is of the size of the local error
@@ -372,7 +417,6 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
   st.rhs_evals = nfe + nfe_ls;
   st.jac_evals = nje;
   st.failed_steps = netf + ncfn;
-  ws.call = nullptr;
   return st;
 }
 
@@ -386,10 +430,21 @@ void gsl_recording_handler(const char* reason, const char* file, int line, int g
   gsl_last_message = fmt::format("{} ({}, {}:{})", reason ? reason : "", gsl_strerror(gsl_errno), file ? file : "", line);
 }
 
+// The handler is process-global: the first active scope (over all threads) installs the recorder, the last one
+// restores the previous handler, so concurrent calls from several threads do not undo each other.
 struct GslHandlerScope {
-  gsl_error_handler_t* previous;
-  GslHandlerScope() : previous(gsl_set_error_handler(&gsl_recording_handler)) { gsl_last_message.clear(); }
-  ~GslHandlerScope() { gsl_set_error_handler(previous); }
+  static inline std::mutex mutex;
+  static inline int active = 0;
+  static inline gsl_error_handler_t* previous = nullptr;
+  GslHandlerScope() {
+    gsl_last_message.clear();
+    const std::lock_guard lock(mutex);
+    if (active++ == 0) previous = gsl_set_error_handler(&gsl_recording_handler);
+  }
+  ~GslHandlerScope() {
+    const std::lock_guard lock(mutex);
+    if (--active == 0) gsl_set_error_handler(previous);
+  }
   GslHandlerScope(const GslHandlerScope&) = delete;
   GslHandlerScope& operator=(const GslHandlerScope&) = delete;
 };
@@ -486,7 +541,7 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
   GslWorkspace& ws = gsl_cache.get(o.method, p.dim, uncached);
   CallContext call;
   call.problem = &p;
-  ws.call = &call;
+  const CallBinding binding(ws, call);
   ws.fd_atol = o.atol;
   const std::size_t n = p.dim;
   double* y = ws.y.data();
@@ -510,11 +565,21 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
     if (gsl_odeiv2_control_init(d->c, o.atol, o.rtol, 1.0, 0.0) != GSL_SUCCESS) fail("control init failed", t0);
     gsl_odeiv2_driver_reset(d);  // forget the previous call's stepper history and step counts
     gsl_odeiv2_driver_reset_hstart(d, h0);
-    gsl_odeiv2_driver_set_nmax(d, static_cast<unsigned long>(o.max_steps));
   }
   double t = t0;
+  long accepted = 0;
   for (std::size_t i = first; i < t_out.size(); ++i) {
+    // The driver's step limit and counter d->n apply per driver_apply call; ours is the budget of the whole call.
+    // GSL 2.7's driver tests n > nmax before counting the step, so it allows nmax + 1 steps (and nmax = 0 means
+    // no limit): the limit given is the remaining budget, and the exact check is ours, after the call.
+    const auto exceeded = [&] {
+      fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(GSL_EMAXITER)), t);
+    };
+    if (accepted >= o.max_steps) exceeded();
+    gsl_odeiv2_driver_set_nmax(d, static_cast<unsigned long>(o.max_steps - accepted));
     const int status = gsl_odeiv2_driver_apply(d, &t, t_out[i], y);
+    accepted += static_cast<long>(d->n);
+    if (status == GSL_SUCCESS && accepted > o.max_steps) exceeded();
     if (status != GSL_SUCCESS) {
       if (status == GSL_EMAXITER)
         fail(fmt::format("max_steps = {} exceeded ({})", o.max_steps, gsl_strerror(status)), t);
@@ -525,13 +590,10 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
     if (observer) observer(t_out[i], std::span<const double>(y, n));
   }
   OdeStats st;
-  if (first < t_out.size()) {
-    st.failed_steps = static_cast<long>(d->e->failed_steps);
-    st.steps = static_cast<long>(d->e->count) - st.failed_steps;
-  }
+  st.steps = accepted;
+  if (first < t_out.size()) st.failed_steps = static_cast<long>(d->e->failed_steps);
   st.rhs_evals = call.rhs_evals;
   st.jac_evals = call.jac_evals;
-  ws.call = nullptr;
   return st;
 }
 
@@ -548,6 +610,8 @@ void set_workspace_caching(bool on) {
     gsl_cache.items.clear();
   }
 }
+
+void set_cvode_tstop_at_outputs(bool on) { cvode_tstop_at_outputs = on; }
 
 std::vector<double> gsl_rk8pd_fixed_steps(const OdeProblem& p, double t0, std::span<const double> y0, double t1,
                                           long n_steps) {
