@@ -1,8 +1,10 @@
-# roughcool::sim — event-driven simulator (issue 4). Depends on theory's collision rule only.
+# roughcool::sim — event-driven simulator (issue 4) and DSMC of the homogeneous Boltzmann-Enskog equation.
+# Depends on theory's collision rule only.
 roughcool_add_library(sim
   SOURCES
     src/simulation.cpp
     src/snapshot.cpp
     src/run.cpp
+    src/dsmc.cpp
   PUBLIC_LIBS roughcool::theory
   PRIVATE_LIBS fmt::fmt Threads::Threads)
