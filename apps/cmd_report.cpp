@@ -98,6 +98,8 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--replicas", args->config.replicas, "independent simulations (stream ids 0..M-1)")
       ->capture_default_str();
+  c->add_option("--dsmc-N", args->config.dsmc_N, "particles per DSMC replica (homogeneous Boltzmann-Enskog); 0 = no DSMC")
+      ->capture_default_str();
   c->add_option("--threads", args->config.threads, "threads for the replicas (0 = all cores)")->capture_default_str();
   c->add_option("--seed", args->config.seed, "random seed of the simulations")->capture_default_str();
   c->add_option("--bins", args->config.histogram_bins, "bins of the ln|omega| histogram")->capture_default_str();

@@ -141,10 +141,10 @@ roughcool_cli_test(dsmc_cohesion_negative 2 "cohesion = -1 is out of range" dsmc
 roughcool_cli_test(dsmc_unwritable 2 "output directory" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)
 
 # roughcool report (the quick-start job): runs, and rejects bad input with one line and exit code 2.
-roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --tau-max 1 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report)
+roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --dsmc-N 500 --tau-max 1 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report)
 roughcool_cli_test(report_bad_scene 2 "scene = fig99 is out of range" report --scene fig99)
 roughcool_cli_test(report_bad_replicas 2 "replicas = 0 is out of range" report --replicas 0 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bad)
 roughcool_cli_test(report_bad_eps 2 "eps = 2 is out of range" report --eps 2)
 roughcool_cli_test(derive_fig2 0 "steps agree within their tolerance" derive --samples 100000)
 roughcool_cli_test(derive_bad_ratio 2 "ratio = -1 is out of range" derive --ratio -1)
-roughcool_cli_test(report_json 0 "\"T_theory\":" report --N 400 --tau-max 0.5 --replicas 1 --no-plots --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_json)
+roughcool_cli_test(report_json 0 "\"T_theory\":" report --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_json)

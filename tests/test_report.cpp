@@ -16,6 +16,7 @@ TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and 
   c.N = 2000;
   c.tau_max = 2.0;
   c.replicas = 2;
+  c.dsmc_N = 4000;
   c.threads = 1;
   c.plots = false;
   c.out_dir = (std::filesystem::temp_directory_path() / "roughcool_test_report").string();
@@ -29,6 +30,9 @@ TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and 
     if (row.tau == 0 || row.tau > 2.0) continue;
     CHECK(row.T_sim == Approx(row.T_theory).epsilon(0.03));
     if (row.tau >= 0.5) CHECK(row.R_sim == Approx(row.R_theory).epsilon(0.06));
+    // DSMC: the same statistics argument with 2 x 4000 particles
+    CHECK(row.T_dsmc == Approx(row.T_theory).epsilon(0.03));
+    if (row.tau >= 0.5) CHECK(row.R_dsmc == Approx(row.R_theory).epsilon(0.06));
   }
   CHECK(r.spin().n == 2 * c.N);
   for (const char* f : {"report.md", "comparison.csv", "spin_histogram.csv", "cooling.gp", "spin_histogram.gp"})

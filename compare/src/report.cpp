@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/cooling.hpp"
@@ -61,6 +62,29 @@ void Report::simulate() {
   rows_.clear();
   for (std::size_t i = 0; i < means.size(); ++i)
     rows_.push_back({means[i][0], means[i][1], means[i][2], means[i][3], means[i][4], th.points[i].T, th.points[i].R});
+  if (c_.dsmc_N > 0) {
+    // DSMC has no positions: its deviation from Eq. (18) is the Gaussian-closure error alone.
+    sim::DsmcParams dp;
+    dp.N = c_.dsmc_N;
+    dp.material = c_.material;
+    dp.seed = c_.seed;
+    sim::RunOptions od = o;
+    od.dir = (fs::path(c_.out_dir) / "dsmc").string();
+    fs::create_directories(od.dir, ec);
+    if (ec) throw InputError(fmt::format("cannot create directory '{}'", od.dir));
+    const auto dres = sim::run_dsmc_replicas(dp, od, c_.replicas, c_.threads);
+    const auto dm = sim::replica_means(dres);
+    for (std::size_t i = 0; i < rows_.size() && i < dm.size(); ++i) {
+      if (dm[i][0] != rows_[i].tau) throw SolverFailure("report: DSMC and simulation time grids differ");
+      rows_[i].T_dsmc = dm[i][1];
+      rows_[i].T_dsmc_se = dm[i][2];
+      rows_[i].R_dsmc = dm[i][3];
+      rows_[i].R_dsmc_se = dm[i][4];
+    }
+    dsmc_snapshots_.clear();
+    for (const auto& r : dres)
+      if (!r.snapshots.empty()) dsmc_snapshots_.push_back(r.snapshots.back());
+  }
   collisions_ = 0;
   final_snapshots_.clear();
   for (const auto& r : results) {
@@ -83,6 +107,13 @@ void Report::diagnose() {
   spin_ = vector_diagnostics(w);
   vel_ = vector_diagnostics(v);
   hist_ = log_abs_histogram(w, c_.histogram_bins);
+  std::vector<double> wd;
+  for (const auto& file : dsmc_snapshots_) {
+    const auto s = sim::read_snapshot(file);
+    for (std::size_t i = 0; i < s.N; ++i)
+      for (int d = 0; d < 3; ++d) wd.push_back(s.w_phys(i, d));
+  }
+  if (wd.size() >= 6) dsmc_spin_ = vector_diagnostics(wd);
 }
 
 namespace {
@@ -115,10 +146,11 @@ void Report::write() const {
   const fs::path dir(c_.out_dir);
   // comparison table
   std::string csv = header(c_, "theory vs simulation");
-  csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory\n";
+  csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory,T_dsmc,T_dsmc_se,R_dsmc,R_dsmc_se\n";
   for (const auto& r : rows_)
-    csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g}\n", r.tau, r.T_sim, r.T_se, r.R_sim,
-                       r.R_se, r.T_theory, r.R_theory);
+    csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g},{:.10g},{:.4g},{:.10g},{:.4g}\n", r.tau,
+                       r.T_sim, r.T_se, r.R_sim, r.R_se, r.T_theory, r.R_theory, r.T_dsmc, r.T_dsmc_se, r.R_dsmc,
+                       r.R_dsmc_se);
   write_text(dir / "comparison.csv", csv);
   std::string hcsv = header(c_, fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
   hcsv += "ln_abs_omega,density,maxwell,lognormal\n";
@@ -136,8 +168,11 @@ void Report::write() const {
       "plot 'comparison.csv' every ::1 using 1:6 with lines lw 2 lc 1 title 'T theory (Eq. 18)', \\\n"
       "     '' every ::1 using 1:7 with lines lw 2 lc 2 title 'R theory', \\\n"
       "     '' every ::1 using 1:2:3 with yerrorbars pt 7 ps 0.6 lc 1 title 'T simulation', \\\n"
-      "     '' every ::1 using 1:4:5 with yerrorbars pt 5 ps 0.6 lc 2 title 'R simulation'\n",
-      c_.material.eps, c_.material.mu, c_.material.beta0, c_.N, c_.replicas);
+      "     '' every ::1 using 1:4:5 with yerrorbars pt 5 ps 0.6 lc 2 title 'R simulation'{}\n",
+      c_.material.eps, c_.material.mu, c_.material.beta0, c_.N, c_.replicas,
+      c_.dsmc_N > 0 ? ", \\\n     '' every ::1 using 1:8 with points pt 6 ps 0.8 lc 1 title 'T DSMC', \\\n"
+                      "     '' every ::1 using 1:10 with points pt 4 ps 0.8 lc 2 title 'R DSMC'"
+                    : "");
   write_text(dir / "cooling.gp", gp_cool);
   const std::string gp_hist = fmt::format(
       "set datafile separator ','\nset terminal pngcairo size 800,560 font ',10'\nset output 'spin_histogram.png'\n"
@@ -173,14 +208,23 @@ void Report::write() const {
   md += fmt::format("## Cooling: theory against simulation\n\n{} collisions in {:.1f} s ({:.3g} collisions/s).\n\n",
                     collisions_, sim_seconds_, sim_seconds_ > 0 ? collisions_ / sim_seconds_ : 0.0);
   if (plotted) md += "![cooling](cooling.png)\n\n";
-  md += "| tau | T sim | ± | T theory | T sim/theory | R sim | ± | R theory | R sim/theory |\n|---|---|---|---|---|---|---|---|---|\n";
+  if (c_.dsmc_N > 0)
+    md += fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation ({} particles x {} replicas) has no positions: "
+                      "its deviation from the theory is the Gaussian-closure error alone; the rest of the deviation of "
+                      "the event-driven simulation is finite size and spatial structure.\n\n",
+                      c_.dsmc_N, c_.replicas);
+  md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows_)
-    md += fmt::format("| {:.4g} | {:.5g} | {:.2g} | {:.5g} | {} | {:.5g} | {:.2g} | {:.5g} | {} |\n", r.tau, r.T_sim,
-                      r.T_se, r.T_theory, fmt_ratio(r.T_sim, r.T_theory), r.R_sim, r.R_se, r.R_theory,
-                      fmt_ratio(r.R_sim, r.R_theory));
+    md += fmt::format("| {:.4g} | {:.5g} | {:.2g} | {:.5g} | {} | {} | {:.5g} | {:.2g} | {:.5g} | {} | {} |\n", r.tau,
+                      r.T_sim, r.T_se, r.T_theory, fmt_ratio(r.T_sim, r.T_theory), fmt_ratio(r.T_dsmc, r.T_theory),
+                      r.R_sim, r.R_se, r.R_theory, fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   md += "| quantity | angular velocity | velocity | Maxwellian |\n|---|---|---|---|\n";
   md += fmt::format("| kurtosis per component | {:.4g} | {:.4g} | 3 |\n", spin_.kurtosis_component, vel_.kurtosis_component);
+  if (dsmc_spin_.n > 0)
+    md += fmt::format("| kurtosis per component, DSMC ({} particles) | {:.4g} | | 3 |\n", dsmc_spin_.n,
+                      dsmc_spin_.kurtosis_component);
   md += fmt::format("| <u^4>/<u^2>^2 | {:.4g} | {:.4g} | 5/3 |\n", spin_.kurtosis_norm, vel_.kurtosis_norm);
   md += fmt::format("| Sonine a2 | {:.4g} | {:.4g} | 0 |\n", spin_.a2, vel_.a2);
   md += fmt::format("| KS distance from Maxwell | {:.4g} | {:.4g} | ~{:.2g} (sampling) |\n", spin_.ks_maxwell,

@@ -21,6 +21,7 @@ struct ReportConfig {
   double tc = 0.0;              ///< t_c model duration (units of tau), 0 = off
   double tau_max = 1e4;
   int replicas = 2;
+  std::size_t dsmc_N = 20000;   ///< particles per DSMC replica (homogeneous Boltzmann-Enskog); 0 = no DSMC
   int threads = 0;              ///< 0 = all cores
   std::uint64_t seed = 1;
   int histogram_bins = 40;
@@ -31,6 +32,7 @@ struct ReportConfig {
 /// One time of the comparison: simulation mean and standard error over replicas, theory from Eq. (18).
 struct ComparisonRow {
   double tau = 0, T_sim = 0, T_se = 0, R_sim = 0, R_se = 0, T_theory = 0, R_theory = 0;
+  double T_dsmc = 0, T_dsmc_se = 0, R_dsmc = 0, R_dsmc_se = 0;  ///< 0 when DSMC is off
 };
 
 class Report {
@@ -45,7 +47,7 @@ class Report {
   }
 
   void theory();    ///< asymptotic state; the cooling curve is evaluated on the simulation's grid in simulate()
-  void simulate();  ///< replicas of the event-driven simulation, then Eq. (18) at the same times
+  void simulate();  ///< replicas of the event-driven simulation and of DSMC, then Eq. (18) at the same times
   void diagnose();  ///< spin and velocity diagnostics of the pooled final snapshots
   void write() const;
 
@@ -54,6 +56,7 @@ class Report {
   const std::vector<ComparisonRow>& comparison() const { return rows_; }
   const VectorDiagnostics& spin() const { return spin_; }
   const VectorDiagnostics& velocity() const { return vel_; }
+  const VectorDiagnostics& dsmc_spin() const { return dsmc_spin_; }
   const LogHistogram& spin_histogram() const { return hist_; }
   std::uint64_t collisions() const { return collisions_; }
   double simulation_seconds() const { return sim_seconds_; }
@@ -62,8 +65,8 @@ class Report {
   ReportConfig c_;
   AsymptoticState asym_;
   std::vector<ComparisonRow> rows_;
-  std::vector<std::string> final_snapshots_;
-  VectorDiagnostics spin_, vel_;
+  std::vector<std::string> final_snapshots_, dsmc_snapshots_;
+  VectorDiagnostics spin_, vel_, dsmc_spin_;
   LogHistogram hist_;
   std::uint64_t collisions_ = 0;
   double sim_seconds_ = 0;
