@@ -19,6 +19,7 @@ struct DsmcCliOptions {
   sim::RunOptions run;
   double kappa = 0;
   int replicas = 1;
+  bool json = false;
   int threads = 0;
   std::size_t N = 20000;
 };
@@ -71,7 +72,9 @@ void run_dsmc_cmd(DsmcCliOptions& o) {
   for (const auto& row : t.rows)
     for (double x : row)
       if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
-  write_table(meta, t, false, (std::filesystem::path(o.run.dir) / "series.csv").string());
+  const std::string series = (std::filesystem::path(o.run.dir) / "series.csv").string();
+  write_table(meta, t, false, series);
+  if (o.json) print_table_summary(meta, t, series);
 }
 
 RegisterCommand reg{"dsmc", [](CLI::App& parent) {
@@ -103,6 +106,7 @@ RegisterCommand reg{"dsmc", [](CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
   c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
+  c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
   c->callback([o] { run_dsmc_cmd(*o); });
 }};
 

@@ -122,16 +122,7 @@ void run_sim(SimOptions& o) {
       if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
   const std::string series = (std::filesystem::path(o.run.dir) / "timeseries.csv").string();
   write_table(meta, t, false, series);
-  if (o.json) {
-    const auto& last = t.rows.back();
-    nlohmann::ordered_json result;
-    result["timeseries"] = series;
-    result["columns"] = t.columns;
-    nlohmann::ordered_json final_row = nlohmann::ordered_json::array();
-    for (double x : last) final_row.push_back(json_number(x));
-    result["final"] = final_row;
-    print_json(meta, result);
-  }
+  if (o.json) print_table_summary(meta, t, series);
 }
 
 RegisterCommand reg{"sim", [](CLI::App& parent) {

@@ -80,6 +80,17 @@ void write_table(const Metadata& meta, const Table& table, bool as_json, const s
     write_file_atomically(file, text);
 }
 
+void print_table_summary(const Metadata& meta, const Table& table, const std::string& file) {
+  nlohmann::ordered_json result;
+  result["file"] = file;
+  result["columns"] = table.columns;
+  nlohmann::ordered_json last = nlohmann::ordered_json::array();
+  if (!table.rows.empty())
+    for (double x : table.rows.back()) last.push_back(json_number(x));
+  result["final"] = std::move(last);
+  print_json(meta, result);
+}
+
 void print_json(const Metadata& meta, const nlohmann::ordered_json& result) {
   nlohmann::ordered_json j;
   j["meta"] = meta.fields;

@@ -31,6 +31,8 @@ struct Table {
 void write_table(const Metadata& meta, const Table& table, bool as_json, const std::string& file);
 /// Prints one JSON object {"meta": ..., key: value ...} on stdout.
 void print_json(const Metadata& meta, const nlohmann::ordered_json& result);
+/// --json of the simulation commands: {"meta", "file", "columns", "final": last row} on stdout.
+void print_table_summary(const Metadata& meta, const Table& table, const std::string& file);
 /// Writes text to a file through a temporary file and rename(2).
 void write_file_atomically(const std::string& file, const std::string& text);
 /// JSON number that survives non-finite values (inf -> "inf").
