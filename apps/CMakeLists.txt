@@ -2,6 +2,7 @@ add_executable(roughcool
   main.cpp
   cli_common.cpp
   output.cpp
+  series_output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
   cmd_report.cpp

@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "series_output.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -60,21 +61,8 @@ void run_dsmc_cmd(DsmcCliOptions& o) {
   for (const auto& r : results) coll += r.collisions;
   meta.set("collisions", coll);
 
-  Table t;
-  if (o.replicas == 1) {
-    t.columns = {"tau", "T", "R", "collisions_per_particle"};
-    for (const auto& r : results[0].rows) t.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
-  } else {
-    t.columns = {"tau", "T", "T_se", "R", "R_se", "collisions_per_particle", "collisions_per_particle_se"};
-    t.rows = sim::replica_means(results);
-    meta.set("statistics", "mean over replicas and standard error (sample sd / sqrt(M))");
-  }
-  for (const auto& row : t.rows)
-    for (double x : row)
-      if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
-  const std::string series = (std::filesystem::path(o.run.dir) / "series.csv").string();
-  write_table(meta, t, false, series);
-  if (o.json) print_table_summary(meta, t, series);
+  const Table t = series_table(results, meta);
+  write_series(meta, t, (std::filesystem::path(o.run.dir) / "series.csv").string(), o.json);
 }
 
 RegisterCommand reg{"dsmc", [](CLI::App& parent) {

@@ -12,6 +12,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "series_output.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -98,31 +99,15 @@ void run_sim(SimOptions& o) {
   }
   meta.set("collisions", coll).set("tc_elastic_collisions", tce);
 
-  Table t;
-  if (o.replicas == 1) {
-    t.columns = {"tau", "T", "R", "collisions_per_particle"};
-    for (const auto& r : results[0].rows) t.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
-  } else {
+  if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
-      Table tk;
-      tk.columns = {"tau", "T", "R", "collisions_per_particle"};
-      for (const auto& r : results[static_cast<std::size_t>(k)].rows)
-        tk.rows.push_back({r.tau, r.T, r.R, r.collisions_per_particle});
       Metadata mk = meta;
       mk.set("stream", k);
-      write_table(mk, tk, false,
+      write_table(mk, replica_rows(results[static_cast<std::size_t>(k)]), false,
                   (std::filesystem::path(o.run.dir) / fmt::format("replica_{:03d}", k) / "timeseries.csv").string());
     }
-    t.columns = {"tau", "T", "T_se", "R", "R_se", "collisions_per_particle", "collisions_per_particle_se"};
-    t.rows = sim::replica_means(results);
-    meta.set("statistics", "mean over replicas and standard error (sample sd / sqrt(M))");
-  }
-  for (const auto& row : t.rows)
-    for (double x : row)
-      if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");
-  const std::string series = (std::filesystem::path(o.run.dir) / "timeseries.csv").string();
-  write_table(meta, t, false, series);
-  if (o.json) print_table_summary(meta, t, series);
+  const Table t = series_table(results, meta);
+  write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
 }
 
 RegisterCommand reg{"sim", [](CLI::App& parent) {

@@ -3,12 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <numbers>
-#include <thread>
 
 #include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/error.hpp"
@@ -263,37 +261,14 @@ std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const RunOptions& 
   if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
   validate(p);
   validate(opts);
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  const int nt = std::min(replicas, threads == 0 ? hw : threads);
   std::vector<RunResult> results(static_cast<std::size_t>(replicas));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(replicas));
-  std::atomic<int> next{0};
-  auto worker = [&] {
-    for (;;) {
-      const int k = next.fetch_add(1);
-      if (k >= replicas) return;
-      try {
-        DsmcParams pk = p;
-        pk.stream = p.stream + static_cast<std::uint64_t>(k);
-        RunOptions o = opts;
-        if (replicas > 1 && !opts.dir.empty() && !opts.snapshot_tau.empty()) {
-          o.dir = (std::filesystem::path(opts.dir) / fmt::format("replica_{:03d}", k)).string();
-          std::error_code ec;
-          std::filesystem::create_directories(o.dir, ec);
-          if (ec) throw InputError(fmt::format("cannot create directory '{}'", o.dir));
-        }
-        results[static_cast<std::size_t>(k)] = run_dsmc(pk, o);
-      } catch (...) {
-        errors[static_cast<std::size_t>(k)] = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  detail::for_each_replica(replicas, threads, [&](int k) {
+    DsmcParams pk = p;
+    pk.stream = p.stream + static_cast<std::uint64_t>(k);
+    RunOptions o = opts;
+    if (replicas > 1 && !opts.dir.empty() && !opts.snapshot_tau.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
+    results[static_cast<std::size_t>(k)] = run_dsmc(pk, o);
+  });
   return results;
 }
 

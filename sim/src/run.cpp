@@ -232,45 +232,19 @@ RunResult run(const Params& params, const RunOptions& opts, const Progress& prog
   return res;
 }
 
-std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads,
-                                    const Progress& progress) {
-  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
-  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
-  validate(params);
-  validate(opts);
+namespace detail {
+
+void for_each_replica(int replicas, int threads, const std::function<void(int)>& job) {
   const int hw = std::max(1u, std::thread::hardware_concurrency());
   const int nt = std::min(replicas, threads == 0 ? hw : threads);
-  std::vector<RunResult> results(static_cast<std::size_t>(replicas));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(replicas));
-  std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
-  std::mutex mtx;
   std::atomic<int> next{0};
   auto worker = [&] {
     for (;;) {
       const int k = next.fetch_add(1);
       if (k >= replicas) return;
-      Params p = params;
-      p.stream = params.stream + static_cast<std::uint64_t>(k);
-      RunOptions o = opts;
-      if (replicas > 1 && !opts.dir.empty()) {
-        o.dir = (std::filesystem::path(opts.dir) / fmt::format("replica_{:03d}", k)).string();
-        std::error_code ec;
-        std::filesystem::create_directories(o.dir, ec);
-        if (ec) {
-          errors[static_cast<std::size_t>(k)] =
-              std::make_exception_ptr(InputError(fmt::format("cannot create directory '{}'", o.dir)));
-          continue;
-        }
-      }
       try {
-        results[static_cast<std::size_t>(k)] = run(p, o, [&](double f) {
-          if (!progress) return;
-          std::lock_guard<std::mutex> lock(mtx);
-          frac[static_cast<std::size_t>(k)] = f;
-          double s = 0;
-          for (double x : frac) s += x;
-          progress(s / replicas);
-        });
+        job(k);
       } catch (...) {
         errors[static_cast<std::size_t>(k)] = std::current_exception();
       }
@@ -282,6 +256,41 @@ std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts
   for (auto& t : pool) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+std::string make_replica_dir(const std::string& dir, int k) {
+  const std::string d = (std::filesystem::path(dir) / fmt::format("replica_{:03d}", k)).string();
+  std::error_code ec;
+  std::filesystem::create_directories(d, ec);
+  if (ec) throw InputError(fmt::format("cannot create directory '{}'", d));
+  return d;
+}
+
+}  // namespace detail
+
+std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads,
+                                    const Progress& progress) {
+  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
+  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+  validate(params);
+  validate(opts);
+  std::vector<RunResult> results(static_cast<std::size_t>(replicas));
+  std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
+  std::mutex mtx;
+  detail::for_each_replica(replicas, threads, [&](int k) {
+    Params p = params;
+    p.stream = params.stream + static_cast<std::uint64_t>(k);
+    RunOptions o = opts;
+    if (replicas > 1 && !opts.dir.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
+    results[static_cast<std::size_t>(k)] = run(p, o, [&](double f) {
+      if (!progress) return;
+      std::lock_guard<std::mutex> lock(mtx);
+      frac[static_cast<std::size_t>(k)] = f;
+      double s = 0;
+      for (double x : frac) s += x;
+      progress(s / replicas);
+    });
+  });
   return results;
 }
 

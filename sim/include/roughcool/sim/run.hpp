@@ -59,4 +59,12 @@ std::vector<std::vector<double>> replica_means(const std::vector<RunResult>& r);
 /// Name of the snapshot file for the k-th requested tau.
 std::string snapshot_name(std::size_t k, double tau);
 
+namespace detail {
+/// Runs job(k) for k = 0..replicas-1 on min(replicas, threads) threads (threads = 0: all cores); after all have
+/// finished, the first exception in replica order is rethrown. Shared by the event-driven and DSMC replicas.
+void for_each_replica(int replicas, int threads, const std::function<void(int)>& job);
+/// dir/replica_kkk, created; InputError if it cannot be.
+std::string make_replica_dir(const std::string& dir, int k);
+}  // namespace detail
+
 }  // namespace roughcool::sim
