@@ -219,8 +219,21 @@ class Engine {
   }
 
   // ---------------------------------------------------------------- prediction (const)
-  // Time from now (t_now_) until i and j touch, or inf. Stable root: dt = dd / (-b + sqrt(b^2 - v^2 dd)).
-  // Overlapping and approaching pairs (dd <= 0, b < 0) collide at once.
+  // Time until two unit-diameter spheres at separation dr with relative velocity dv touch, or inf.
+  // Stable root: dt = dd / (-b + sqrt(b^2 - v^2 dd)). Overlapping and approaching pairs (dd <= 0, b < 0) collide
+  // at once.
+  static double contact_time(const double dr[3], const double dv[3]) {
+    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
+    if (bb >= 0) return inf;
+    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
+    if (dd <= 0) return 0.0;
+    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+    const double disc = bb * bb - vv * dd;
+    if (disc < 0) return inf;
+    return dd / (-bb + std::sqrt(disc));
+  }
+
+  // Time from now (t_now_) until i and j touch, or inf.
   double predict_pair(std::int32_t i, std::int32_t j) const {
     const Body& a = body_[i];
     const Body& b = body_[j];
@@ -230,14 +243,7 @@ class Engine {
       dr[d] = min_image((a.r[d] + a.v[d] * ta) - (b.r[d] + b.v[d] * tb));
       dv[d] = a.v[d] - b.v[d];
     }
-    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
-    if (bb >= 0) return inf;
-    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
-    if (dd <= 0) return 0.0;
-    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
-    const double disc = bb * bb - vv * dd;
-    if (disc < 0) return inf;
-    return dd / (-bb + std::sqrt(disc));
+    return contact_time(dr, dv);
   }
 
   // Next crossing of each pair of faces of i's cell (absolute times), from i's position at t_now_.
@@ -276,14 +282,7 @@ class Engine {
       dr[d] = min_image(a.r[d] - (b.r[d] + b.v[d] * tb));
       dv[d] = a.v[d] - b.v[d];
     }
-    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
-    if (bb >= 0) return inf;
-    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
-    if (dd <= 0) return 0.0;
-    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
-    const double disc = bb * bb - vv * dd;
-    if (disc < 0) return inf;
-    return dd / (-bb + std::sqrt(disc));
+    return contact_time(dr, dv);
   }
 
   bool occupied(int x, int row) const { return (occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] >> (x & 63)) & 1u; }
