@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "roughcool/sim/snapshot.hpp"
+#include "stop_points.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::sim {
@@ -207,27 +208,10 @@ RunResult run_dsmc(const DsmcParams& p, const RunOptions& opts) {
   validate(p);
   validate(opts);
   if (opts.resume) throw InvalidParameter("resume", "not supported by DSMC (runs are short)", 1.0);
-  const std::vector<double> grid = tau_grid(opts);
-  // Stops: the grid and the snapshot times, merged.
-  struct StopPoint {
-    double tau;
-    bool row;
-    int snap;
-  };
-  std::vector<StopPoint> stops;
-  for (std::size_t a = 0, b = 0; a < grid.size() || b < opts.snapshot_tau.size();) {
-    if (b == opts.snapshot_tau.size() || (a < grid.size() && grid[a] < opts.snapshot_tau[b])) {
-      stops.push_back({grid[a++], true, -1});
-    } else if (a < grid.size() && grid[a] == opts.snapshot_tau[b]) {
-      stops.push_back({grid[a++], true, static_cast<int>(b++)});
-    } else {
-      stops.push_back({opts.snapshot_tau[b], false, static_cast<int>(b)});
-      ++b;
-    }
-  }
+  const std::vector<detail::StopPoint> stops = detail::stop_points(opts);
   Dsmc d(p);
   RunResult res;
-  for (const StopPoint& sp : stops) {
+  for (const detail::StopPoint& sp : stops) {
     d.run_to_tau(sp.tau);
     const double T = d.T_tr(), R = d.T_rot();
     if (!std::isfinite(T) || !std::isfinite(R))

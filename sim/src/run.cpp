@@ -13,7 +13,9 @@
 #include <optional>
 #include <thread>
 
+#include "byte_codec.hpp"
 #include "roughcool/sim/snapshot.hpp"
+#include "stop_points.hpp"
 
 namespace roughcool::sim {
 
@@ -50,18 +52,8 @@ namespace {
 constexpr char ckpt_magic[8] = {'R', 'C', 'S', 'I', 'M', 'C', 'K', 'P'};
 constexpr std::uint32_t ckpt_version = 1;
 
-template <class T>
-void put(std::string& s, const T& x) {
-  s.append(reinterpret_cast<const char*>(&x), sizeof(T));
-}
-template <class T>
-T get(const std::string& s, std::size_t& pos) {
-  if (pos + sizeof(T) > s.size()) throw InputError("checkpoint is truncated");
-  T x;
-  std::memcpy(&x, s.data() + pos, sizeof(T));
-  pos += sizeof(T);
-  return x;
-}
+using detail::get;
+using detail::put;
 
 // Everything that must agree between the run that wrote a checkpoint and the one resuming it (not tau_max).
 std::vector<std::pair<const char*, double>> identity(const Params& p, const RunOptions& o) {
@@ -139,27 +131,7 @@ void check_or_throw(const Simulation& sim) {
 RunResult run(const Params& params, const RunOptions& opts, const Progress& progress) {
   validate(params);
   validate(opts);
-  // Stop points: the grid and the snapshot times, merged; kind 0 = row, 1 = snapshot (index), 2 = both.
-  const std::vector<double> grid = tau_grid(opts);
-  struct StopPoint {
-    double tau;
-    bool row;
-    int snap;
-  };
-  std::vector<StopPoint> stops;
-  {
-    std::size_t a = 0, b = 0;
-    while (a < grid.size() || b < opts.snapshot_tau.size()) {
-      if (b == opts.snapshot_tau.size() || (a < grid.size() && grid[a] < opts.snapshot_tau[b])) {
-        stops.push_back({grid[a++], true, -1});
-      } else if (a < grid.size() && grid[a] == opts.snapshot_tau[b]) {
-        stops.push_back({grid[a++], true, static_cast<int>(b++)});
-      } else {
-        stops.push_back({opts.snapshot_tau[b], false, static_cast<int>(b)});
-        ++b;
-      }
-    }
-  }
+  const std::vector<detail::StopPoint> stops = detail::stop_points(opts);
   const std::string ckpt = opts.dir.empty() ? std::string() : (std::filesystem::path(opts.dir) / "checkpoint.bin").string();
 
   RunResult res;
@@ -185,13 +157,13 @@ RunResult run(const Params& params, const RunOptions& opts, const Progress& prog
   }
   Simulation& sim = *simo;
   if (opts.check) check_or_throw(sim);
-  d.rows.reserve(grid.size());
+  d.rows.reserve(stops.size());
 
   using clock = std::chrono::steady_clock;
   auto last_ckpt = clock::now();
   const double lmax = std::log1p(opts.tau_max);
   for (std::size_t k = d.next_stop; k < stops.size(); ++k) {
-    const StopPoint& sp = stops[k];
+    const detail::StopPoint& sp = stops[k];
     for (;;) {
       const Simulation::Stop why = sim.advance(sp.tau);
       if (why != Simulation::Stop::epoch) break;

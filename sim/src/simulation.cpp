@@ -13,6 +13,8 @@
 //    state saved there, which is what makes resumed runs bit-identical.
 #include "roughcool/sim/simulation.hpp"
 
+#include "byte_codec.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -98,31 +100,10 @@ struct Slot {
 };
 static_assert(sizeof(Slot) == 56);
 
-template <class T>
-void put(std::string& s, const T& x) {
-  s.append(reinterpret_cast<const char*>(&x), sizeof(T));
-}
-template <class T>
-void put_vec(std::string& s, const std::vector<T>& v) {
-  put<std::uint64_t>(s, v.size());
-  s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
-template <class T>
-T get(const std::string& s, std::size_t& pos) {
-  if (pos + sizeof(T) > s.size()) throw InputError("checkpoint is truncated");
-  T x;
-  std::memcpy(&x, s.data() + pos, sizeof(T));
-  pos += sizeof(T);
-  return x;
-}
-template <class T>
-void get_vec(const std::string& s, std::size_t& pos, std::vector<T>& v, std::size_t expect) {
-  const auto n = get<std::uint64_t>(s, pos);
-  if (n != expect || pos + n * sizeof(T) > s.size()) throw InputError("checkpoint is truncated or inconsistent");
-  v.resize(n);
-  std::memcpy(v.data(), s.data() + pos, n * sizeof(T));
-  pos += n * sizeof(T);
-}
+using detail::get;
+using detail::get_vec;
+using detail::put;
+using detail::put_vec;
 }  // namespace
 
 class Engine {
