@@ -13,8 +13,8 @@ template <class T>
 void put(std::string& s, const T& x) {
   s.append(reinterpret_cast<const char*>(&x), sizeof(T));
 }
-template <class T>
-void put_vec(std::string& s, const std::vector<T>& v) {
+template <class T, class A>
+void put_vec(std::string& s, const std::vector<T, A>& v) {
   put<std::uint64_t>(s, v.size());
   s.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
@@ -26,8 +26,8 @@ T get(const std::string& s, std::size_t& pos) {
   pos += sizeof(T);
   return x;
 }
-template <class T>
-void get_vec(const std::string& s, std::size_t& pos, std::vector<T>& v, std::size_t expect) {
+template <class T, class A>
+void get_vec(const std::string& s, std::size_t& pos, std::vector<T, A>& v, std::size_t expect) {
   const auto n = get<std::uint64_t>(s, pos);
   if (n != expect || pos + n * sizeof(T) > s.size()) throw InputError("checkpoint is truncated or inconsistent");
   v.resize(n);

@@ -13,6 +13,8 @@
 #include <limits>
 #include <vector>
 
+#include "huge_pages.hpp"
+
 namespace roughcool::sim::detail {
 
 class EventQueue {
@@ -189,9 +191,9 @@ class EventQueue {
     std::int32_t next = -1, prev = -1;
     std::uint8_t where = 0;
   };
-  std::vector<Node> node_;  // one 32-byte node per particle: an update touches one cache line
+  big_vector<Node> node_;  // one 32-byte node per particle: an update touches one cache line
   // calendar
-  std::vector<std::int32_t> head_;
+  big_vector<std::int32_t> head_;
   std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
   std::int64_t cur_ = 0;
   std::int32_t overflow_ = -1;

@@ -19,12 +19,14 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <numbers>
 #include <stdexcept>
 
 #include "event_queue.hpp"
+#include "huge_pages.hpp"
 #include "roughcool/theory/random.hpp"
 
 namespace roughcool::sim {
@@ -214,19 +216,6 @@ class Engine {
     return dd / (-bb + std::sqrt(disc));
   }
 
-  // Time from now (t_now_) until i and j touch, or inf.
-  double predict_pair(std::int32_t i, std::int32_t j) const {
-    const Body& a = body_[i];
-    const Body& b = body_[j];
-    const double ta = t_now_ - a.t, tb = t_now_ - b.t;
-    double dr[3], dv[3];
-    for (int d = 0; d < 3; ++d) {
-      dr[d] = min_image((a.r[d] + a.v[d] * ta) - (b.r[d] + b.v[d] * tb));
-      dv[d] = a.v[d] - b.v[d];
-    }
-    return contact_time(dr, dv);
-  }
-
   // Next crossing of each pair of faces of i's cell (absolute times), from i's position at t_now_.
   void predict_crossing(std::int32_t i) {
     const Body& b = body_[i];
@@ -254,13 +243,16 @@ class Engine {
     const double ta = t_now_ - a.t;
     return {{a.r[0] + a.v[0] * ta, a.r[1] + a.v[1] * ta, a.r[2] + a.v[2] * ta}, {a.v[0], a.v[1], a.v[2]}, i};
   }
-  // As predict_pair(), for a probe.
+  // Time from now until the probe and j touch, or inf. `Periodic`: the nearest image of j (only needed when the
+  // neighbourhood wraps around the box; an interior neighbourhood holds no images).
+  template <bool Periodic>
   double predict_probe(const Probe& a, std::int32_t j) const {
     const Body& b = body_[j];
     const double tb = t_now_ - b.t;
     double dr[3], dv[3];
     for (int d = 0; d < 3; ++d) {
-      dr[d] = min_image(a.r[d] - (b.r[d] + b.v[d] * tb));
+      const double x = a.r[d] - (b.r[d] + b.v[d] * tb);
+      dr[d] = Periodic ? min_image(x) : x;
       dv[d] = a.v[d] - b.v[d];
     }
     return contact_time(dr, dv);
@@ -268,15 +260,13 @@ class Engine {
 
   bool occupied(int x, int row) const { return (occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] >> (x & 63)) & 1u; }
 
-  // Best collision of the probe with the members of cell (x, row): the occupancy bitmap (one bit per cell, a
-  // few kB, stays in L1) avoids touching the list heads of the ~80% empty cells at phi = 0.1.
-  void scan_cell(const Probe& a, int x, int row, double& best, std::int32_t& partner) const {
-    if (!occupied(x, row)) return;
+  template <bool Periodic>
+  void scan_list(const Probe& a, int c, double& best, std::int32_t& partner) const {
     ++stats_cells_;
-    for (std::int32_t j = head_[row * nc_ + x]; j >= 0; j = body_[j].cnext) {
+    for (std::int32_t j = head_[c]; j >= 0; j = body_[j].cnext) {
       if (j == a.i) continue;
       ++stats_pairs_;
-      const double dt = predict_probe(a, j);
+      const double dt = predict_probe<Periodic>(a, j);
       if (dt < best) {
         best = dt;
         partner = j;
@@ -284,19 +274,50 @@ class Engine {
     }
   }
 
+  // Best collision of the probe with the members of cell (x, row): the occupancy bitmap (one bit per cell, a
+  // few kB, stays in L1) avoids touching the list heads of the ~80% empty cells at phi = 0.1.
+  void scan_cell(const Probe& a, int x, int row, double& best, std::int32_t& partner) const {
+    if (occupied(x, row)) scan_list<true>(a, row * nc_ + x, best, partner);
+  }
+
+  // The three cells x0, x0 + 1, x0 + 2 of a row (no wrap: 0 <= x0, x0 + 2 < nc): their three occupancy bits are
+  // read at once and only the occupied cells are visited.
+  void scan_row3(const Probe& a, int x0, int row, double& best, std::int32_t& partner) const {
+    const std::size_t w = static_cast<std::size_t>(row) * words_ + static_cast<std::size_t>(x0 >> 6);
+    const int sh = x0 & 63;
+    std::uint64_t bits = occ_[w] >> sh;
+    if (sh > 61) bits |= occ_[w + 1] << (64 - sh);
+    bits &= 7u;
+    const int base = row * nc_ + x0;
+    while (bits) {
+      scan_list<false>(a, base + std::countr_zero(bits), best, partner);
+      bits &= bits - 1;
+    }
+  }
+
+  // Cell coordinate x has a neighbour on both sides without wrapping. With nc >= 4 an interior neighbourhood spans
+  // less than L/2 in every dimension, so the direct separation is the nearest image.
+  bool interior(int x) const { return nc_ >= 4 && x >= 1 && x < nc_ - 1; }
+
   void predict_collisions_full(std::int32_t i) {
     const std::int16_t* cc = slot_[i].cc;
     const Probe a = probe(i);
     double best = inf;
     std::int32_t partner = -1;
-    const int x0 = wrap(cc[0] - 1), x1 = cc[0], x2 = wrap(cc[0] + 1);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = wrap(cc[2] + dz);
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int row = z * nc_ + wrap(cc[1] + dy);
-        scan_cell(a, x0, row, best, partner);
-        scan_cell(a, x1, row, best, partner);
-        scan_cell(a, x2, row, best, partner);
+    if (interior(cc[0]) && interior(cc[1]) && interior(cc[2])) {
+      // No neighbour cell wraps (82% of cells at N = 3250, more for larger boxes): no images, no wrap arithmetic.
+      for (int z = cc[2] - 1; z <= cc[2] + 1; ++z)
+        for (int y = cc[1] - 1; y <= cc[1] + 1; ++y) scan_row3(a, cc[0] - 1, z * nc_ + y, best, partner);
+    } else {
+      const int x0 = wrap(cc[0] - 1), x1 = cc[0], x2 = wrap(cc[0] + 1);
+      for (int dz = -1; dz <= 1; ++dz) {
+        const int z = wrap(cc[2] + dz);
+        for (int dy = -1; dy <= 1; ++dy) {
+          const int row = z * nc_ + wrap(cc[1] + dy);
+          scan_cell(a, x0, row, best, partner);
+          scan_cell(a, x1, row, best, partner);
+          scan_cell(a, x2, row, best, partner);
+        }
       }
     }
     set_collision(i, best, partner);
@@ -308,14 +329,31 @@ class Engine {
     const Probe a = probe(i);
     double best = s.coll_t - t_now_;
     std::int32_t partner = s.partner;
-    int c[3];
+    const int ahead = s.cc[d] + dir;
     const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    c[d] = wrap(s.cc[d] + dir);
-    for (int o1 = -1; o1 <= 1; ++o1) {
-      c[e1] = wrap(s.cc[e1] + o1);
-      for (int o2 = -1; o2 <= 1; ++o2) {
-        c[e2] = wrap(s.cc[e2] + o2);
-        scan_cell(a, c[0], c[2] * nc_ + c[1], best, partner);
+    if (ahead >= 0 && ahead < nc_ && interior(s.cc[e1]) && interior(s.cc[e2])) {
+      if (d == 0) {
+        for (int z = s.cc[2] - 1; z <= s.cc[2] + 1; ++z)
+          for (int y = s.cc[1] - 1; y <= s.cc[1] + 1; ++y) {
+            const int row = z * nc_ + y;
+            if (occupied(ahead, row)) scan_list<false>(a, row * nc_ + ahead, best, partner);
+          }
+      } else {
+        const int other = d == 1 ? 2 : 1;  // the slab is 3 rows along x
+        for (int o = s.cc[other] - 1; o <= s.cc[other] + 1; ++o) {
+          const int row = d == 1 ? o * nc_ + ahead : ahead * nc_ + o;
+          scan_row3(a, s.cc[0] - 1, row, best, partner);
+        }
+      }
+    } else {
+      int c[3];
+      c[d] = wrap(ahead);
+      for (int o1 = -1; o1 <= 1; ++o1) {
+        c[e1] = wrap(s.cc[e1] + o1);
+        for (int o2 = -1; o2 <= 1; ++o2) {
+          c[e2] = wrap(s.cc[e2] + o2);
+          scan_cell(a, c[0], c[2] * nc_ + c[1], best, partner);
+        }
       }
     }
     set_collision(i, best, partner);
@@ -414,22 +452,35 @@ class Engine {
     at_sync_ = true;
   }
 
-  // Storage order follows the cells (stable counting sort), so that neighbours are close in memory; id_ keeps
-  // the original numbering for output. A sorted state sorts to itself, so a resumed run sees the same order.
+  // Storage order follows the cells along a Morton (Z-order) curve, so that the particles of a neighbourhood are
+  // close in memory at every scale (rows of cells alone leave the 9 rows of a 3x3x3 block a plane apart); id_ keeps
+  // the original numbering for output. Ties keep storage order, so a sorted state sorts to itself and a resumed
+  // run sees the same order.
+  static std::uint64_t spread_bits(std::uint64_t x) {  // 16 bits -> every third of 48
+    x &= 0xffff;
+    x = (x | (x << 16)) & 0x0000ff0000ffULL;
+    x = (x | (x << 8)) & 0x00f00f00f00fULL;
+    x = (x | (x << 4)) & 0x0c30c30c30c3ULL;
+    x = (x | (x << 2)) & 0x249249249249ULL;
+    return x;
+  }
+  static std::uint64_t morton_key(const std::int16_t cc[3]) {
+    return spread_bits(static_cast<std::uint16_t>(cc[0])) | (spread_bits(static_cast<std::uint16_t>(cc[1])) << 1) |
+           (spread_bits(static_cast<std::uint16_t>(cc[2])) << 2);
+  }
   void sort_by_cell() {
-    const std::size_t nc3 = static_cast<std::size_t>(nc_) * nc_ * nc_;
-    std::vector<std::uint32_t> start(nc3 + 1, 0);
-    for (std::size_t i = 0; i < N_; ++i) ++start[cell_index(slot_[i].cc) + 1];
-    for (std::size_t c = 0; c < nc3; ++c) start[c + 1] += start[c];
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> order(N_);
+    for (std::size_t i = 0; i < N_; ++i) order[i] = {morton_key(slot_[i].cc), static_cast<std::uint32_t>(i)};
+    std::sort(order.begin(), order.end());
     std::vector<std::uint32_t> dest(N_);
     bool identity = true;
-    for (std::size_t i = 0; i < N_; ++i) {
-      dest[i] = start[cell_index(slot_[i].cc)]++;
-      identity = identity && dest[i] == i;
+    for (std::size_t k = 0; k < N_; ++k) {
+      dest[order[k].second] = static_cast<std::uint32_t>(k);
+      identity = identity && order[k].second == k;
     }
     if (identity) return;
-    start.clear();
-    start.shrink_to_fit();
+    order.clear();
+    order.shrink_to_fit();
     std::vector<char> done(N_);
     permute(body_, dest, done);
     permute(w_, dest, done);
@@ -438,12 +489,12 @@ class Engine {
     if (!tau_last_.empty()) permute(tau_last_, dest, done);
   }
   // In place, following the cycles of dest (v[dest[i]] <- v[i]), so sorting needs no second copy of the state.
-  template <class T>
-  static void permute(std::vector<T>& v, const std::vector<std::uint32_t>& dest, std::vector<char>& done) {
+  template <class Vector>
+  static void permute(Vector& v, const std::vector<std::uint32_t>& dest, std::vector<char>& done) {
     std::fill(done.begin(), done.end(), 0);
     for (std::size_t i = 0; i < v.size(); ++i) {
       if (done[i]) continue;
-      T x = v[i];
+      auto x = v[i];
       std::size_t k = i;
       do {
         k = dest[k];
@@ -775,10 +826,10 @@ class Engine {
   double t_now_ = 0, tphys0_ = 0, S_ = 1;
   double E_ref_ = 0, E_book_ = 0, T_tr_epoch_ = 1, last_energy_error_ = 0;
   bool switched_ = false, at_sync_ = true;
-  std::vector<Body> body_;
-  std::vector<std::array<double, 3>> w_;
-  std::vector<Slot> slot_;
-  std::vector<std::int32_t> head_, cprev_;
+  big_vector<Body> body_;
+  big_vector<std::array<double, 3>> w_;
+  big_vector<Slot> slot_;
+  big_vector<std::int32_t> head_, cprev_;
   std::vector<std::uint64_t> occ_;  // occupancy bit per cell, rows of words_ words
   std::size_t words_ = 1;
   std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
