@@ -119,6 +119,15 @@ class Engine {
     nc_ = static_cast<int>(std::floor(L_));  // cell width L/nc >= 1 = diameter
     if (nc_ > 30000) nc_ = 30000;           // int16 cell coordinates
     cw_ = L_ / nc_;
+    stride_[0] = 1;
+    stride_[1] = nc_;
+    stride_[2] = nc_ * nc_;
+    for (int m = 0, dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) offset27_[m++] = dz * stride_[2] + dy * stride_[1] + dx;
+    for (int d = 0; d < 3; ++d)
+      for (int m = 0, o1 = -1; o1 <= 1; ++o1)
+        for (int o2 = -1; o2 <= 1; ++o2) offset9_[d][m++] = o1 * stride_[slab_dims_[d][0]] + o2 * stride_[slab_dims_[d][1]];
     nu_ = collision_nu(p_.phi);
     inertia_ = p_.material.q / 4.0;
     // Collisions per particle count both partners: n collisions per particle = n N / 2 collisions.
@@ -128,6 +137,7 @@ class Engine {
     slot_.resize(N_);
     cprev_.resize(N_);
     id_.resize(N_);
+    candidates_.resize(N_);
     for (std::size_t i = 0; i < N_; ++i) id_[i] = static_cast<std::int32_t>(i);
     if (p_.tc > 0) tau_last_.assign(N_, -inf);
     lattice_start();
@@ -180,16 +190,15 @@ class Engine {
 
   // Cells are addressed as (x, row = z nc + y); c = row nc + x. No integer division on the event path.
   void cell_insert(std::int32_t i, const std::int16_t cc[3]) {
-    const int x = cc[0], row = cc[2] * nc_ + cc[1], c = row * nc_ + x;
+    const int c = cell_index(cc);
     slot_[i].cell = c;
-    occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] |= std::uint64_t{1} << (x & 63);
+    occ_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
     cprev_[i] = -1;
     body_[i].cnext = head_[c];
     if (head_[c] >= 0) cprev_[head_[c]] = i;
     head_[c] = i;
   }
-  void cell_remove(std::int32_t i, const std::int16_t cc[3]) {
-    const int x = cc[0], row = cc[2] * nc_ + cc[1];
+  void cell_remove(std::int32_t i) {
     const int c = slot_[i].cell;
     const std::int32_t nx = body_[i].cnext;
     if (cprev_[i] >= 0)
@@ -197,23 +206,23 @@ class Engine {
     else
       head_[c] = nx;
     if (nx >= 0) cprev_[nx] = cprev_[i];
-    if (head_[c] < 0)
-      occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] &= ~(std::uint64_t{1} << (x & 63));
+    if (head_[c] < 0) occ_[static_cast<std::size_t>(c) >> 6] &= ~(std::uint64_t{1} << (c & 63));
   }
 
   // ---------------------------------------------------------------- prediction (const)
   // Time until two unit-diameter spheres at separation dr with relative velocity dv touch, or inf.
   // Stable root: dt = dd / (-b + sqrt(b^2 - v^2 dd)). Overlapping and approaching pairs (dd <= 0, b < 0) collide
-  // at once.
+  // at once. Written without branches (both roots of the cases are computed, then selected): whether a pair
+  // approaches is a coin toss that a branch predictor cannot learn.
   static double contact_time(const double dr[3], const double dv[3]) {
     const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
-    if (bb >= 0) return inf;
     const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
-    if (dd <= 0) return 0.0;
     const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
     const double disc = bb * bb - vv * dd;
-    if (disc < 0) return inf;
-    return dd / (-bb + std::sqrt(disc));
+    // For an approaching pair (bb < 0) the root has the sign of dd, so max(., 0) is the "at once" of overlaps.
+    const double t = std::max(dd / (std::sqrt(std::max(disc, 0.0)) - bb), 0.0);
+    const std::uint64_t valid = std::uint64_t{0} - static_cast<std::uint64_t>((bb < 0) & (disc >= 0));
+    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(t) & valid) | (std::bit_cast<std::uint64_t>(inf) & ~valid));
   }
 
   // Next crossing of each pair of faces of i's cell (absolute times), from i's position at t_now_.
@@ -228,7 +237,7 @@ class Engine {
         continue;
       }
       const double x = b.r[d] + v * dt;
-      const double wall = (v > 0 ? s.cc[d] + 1 : s.cc[d]) * cw_;
+      const double wall = (s.cc[d] + static_cast<int>(v > 0)) * cw_;
       s.xt[d] = t_now_ + std::max((wall - x) / v, 0.0);
     }
   }
@@ -258,15 +267,38 @@ class Engine {
     return contact_time(dr, dv);
   }
 
-  bool occupied(int x, int row) const { return (occ_[static_cast<std::size_t>(row) * words_ + (x >> 6)] >> (x & 63)) & 1u; }
+  // The members of up to 27 distinct cells: at most N particles, the size of the buffer.
+  struct Candidates {
+    std::int32_t* j;
+    int n = 0;
+  };
+
+  bool occupied(int c) const { return (occ_[static_cast<std::size_t>(c) >> 6] >> (c & 63)) & 1u; }
+  // Occupancy bits of cells c, c + 1, c + 2 (consecutive along x).
+  std::uint32_t occupied3(int c) const {
+    const std::size_t w = static_cast<std::size_t>(c) >> 6;
+    const int sh = c & 63;
+    std::uint64_t bits = occ_[w] >> sh;
+    if (sh > 61) bits |= occ_[w + 1] << (64 - sh);
+    return static_cast<std::uint32_t>(bits & 7u);
+  }
+
+  // The members of the cells base + cell[k] for the set bits k of `mask` (bit k set: cell k is occupied). One
+  // loop over the occupied cells only; a second member in a cell is rare, so its test predicts well.
+  void gather(std::uint32_t mask, int base, const int* cell, Candidates& out) const {
+    int n = 0, cells = 0;
+    for (; mask; mask &= mask - 1, ++cells)
+      for (std::int32_t j = head_[base + cell[std::countr_zero(mask)]]; j >= 0; j = body_[j].cnext) out.j[n++] = j;
+    out.n = n;
+    stats_cells_ += static_cast<std::uint64_t>(cells);
+  }
 
   template <bool Periodic>
-  void scan_list(const Probe& a, int c, double& best, std::int32_t& partner) const {
-    ++stats_cells_;
-    for (std::int32_t j = head_[c]; j >= 0; j = body_[j].cnext) {
-      if (j == a.i) continue;
-      ++stats_pairs_;
-      const double dt = predict_probe<Periodic>(a, j);
+  void evaluate(const Probe& a, const Candidates& c, double& best, std::int32_t& partner) const {
+    for (int m = 0; m < c.n; ++m) {
+      const std::int32_t j = c.j[m];
+      double dt = predict_probe<Periodic>(a, j);
+      dt = j == a.i ? inf : dt;
       if (dt < best) {
         best = dt;
         partner = j;
@@ -274,25 +306,15 @@ class Engine {
     }
   }
 
-  // Best collision of the probe with the members of cell (x, row): the occupancy bitmap (one bit per cell, a
-  // few kB, stays in L1) avoids touching the list heads of the ~80% empty cells at phi = 0.1.
-  void scan_cell(const Probe& a, int x, int row, double& best, std::int32_t& partner) const {
-    if (occupied(x, row)) scan_list<true>(a, row * nc_ + x, best, partner);
-  }
-
-  // The three cells x0, x0 + 1, x0 + 2 of a row (no wrap: 0 <= x0, x0 + 2 < nc): their three occupancy bits are
-  // read at once and only the occupied cells are visited.
-  void scan_row3(const Probe& a, int x0, int row, double& best, std::int32_t& partner) const {
-    const std::size_t w = static_cast<std::size_t>(row) * words_ + static_cast<std::size_t>(x0 >> 6);
-    const int sh = x0 & 63;
-    std::uint64_t bits = occ_[w] >> sh;
-    if (sh > 61) bits |= occ_[w + 1] << (64 - sh);
-    bits &= 7u;
-    const int base = row * nc_ + x0;
-    while (bits) {
-      scan_list<false>(a, base + std::countr_zero(bits), best, partner);
-      bits &= bits - 1;
-    }
+  void search(const Probe& a, std::uint32_t mask, int base, const int* cell, bool periodic, bool own_cell,
+              double& best, std::int32_t& partner) const {
+    Candidates c{candidates_.data()};
+    gather(mask, base, cell, c);
+    stats_pairs_ += static_cast<std::uint64_t>(c.n - (own_cell ? 1 : 0));
+    if (periodic)
+      evaluate<true>(a, c, best, partner);
+    else
+      evaluate<false>(a, c, best, partner);
   }
 
   // Cell coordinate x has a neighbour on both sides without wrapping. With nc >= 4 an interior neighbourhood spans
@@ -305,20 +327,28 @@ class Engine {
     double best = inf;
     std::int32_t partner = -1;
     if (interior(cc[0]) && interior(cc[1]) && interior(cc[2])) {
-      // No neighbour cell wraps (82% of cells at N = 3250, more for larger boxes): no images, no wrap arithmetic.
-      for (int z = cc[2] - 1; z <= cc[2] + 1; ++z)
-        for (int y = cc[1] - 1; y <= cc[1] + 1; ++y) scan_row3(a, cc[0] - 1, z * nc_ + y, best, partner);
+      // No neighbour cell wraps (82% of cells at N = 3250, more for larger boxes): fixed offsets, no images, and
+      // the 27 occupancy bits come from 9 reads of three.
+      const int c0 = cell_index(cc);
+      std::uint32_t mask = 0;
+      for (int r = 0; r < 9; ++r) mask |= occupied3(c0 + offset27_[3 * r]) << (3 * r);
+      search(a, mask, c0, offset27_, false, true, best, partner);
     } else {
-      const int x0 = wrap(cc[0] - 1), x1 = cc[0], x2 = wrap(cc[0] + 1);
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int z = wrap(cc[2] + dz);
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int row = z * nc_ + wrap(cc[1] + dy);
-          scan_cell(a, x0, row, best, partner);
-          scan_cell(a, x1, row, best, partner);
-          scan_cell(a, x2, row, best, partner);
-        }
+      int xs[3], ys[3], zs[3], cells[27], m = 0;
+      for (int o = 0; o < 3; ++o) {
+        xs[o] = wrap(cc[0] + o - 1);
+        ys[o] = wrap(cc[1] + o - 1) * nc_;
+        zs[o] = wrap(cc[2] + o - 1) * nc_ * nc_;
       }
+      std::uint32_t mask = 0;
+      for (int z : zs)
+        for (int y : ys)
+          for (int x : xs) {
+            cells[m] = z + y + x;
+            mask |= static_cast<std::uint32_t>(occupied(cells[m])) << m;
+            ++m;
+          }
+      search(a, mask, 0, cells, true, true, best, partner);
     }
     set_collision(i, best, partner);
   }
@@ -327,34 +357,31 @@ class Engine {
   void predict_collisions_slab(std::int32_t i, int d, int dir) {
     Slot& s = slot_[i];
     const Probe a = probe(i);
+    const int p = slab_dims_[d][0], q = slab_dims_[d][1];
+    const int ahead = s.cc[d] + dir;
     double best = s.coll_t - t_now_;
     std::int32_t partner = s.partner;
-    const int ahead = s.cc[d] + dir;
-    const int e1 = (d + 1) % 3, e2 = (d + 2) % 3;
-    if (ahead >= 0 && ahead < nc_ && interior(s.cc[e1]) && interior(s.cc[e2])) {
+    if (ahead >= 0 && ahead < nc_ && interior(s.cc[p]) && interior(s.cc[q])) {
+      const int c = cell_index(s.cc) + dir * stride_[d];
+      std::uint32_t mask = 0;
       if (d == 0) {
-        for (int z = s.cc[2] - 1; z <= s.cc[2] + 1; ++z)
-          for (int y = s.cc[1] - 1; y <= s.cc[1] + 1; ++y) {
-            const int row = z * nc_ + y;
-            if (occupied(ahead, row)) scan_list<false>(a, row * nc_ + ahead, best, partner);
-          }
-      } else {
-        const int other = d == 1 ? 2 : 1;  // the slab is 3 rows along x
-        for (int o = s.cc[other] - 1; o <= s.cc[other] + 1; ++o) {
-          const int row = d == 1 ? o * nc_ + ahead : ahead * nc_ + o;
-          scan_row3(a, s.cc[0] - 1, row, best, partner);
-        }
+        for (int m = 0; m < 9; ++m) mask |= static_cast<std::uint32_t>(occupied(c + offset9_[0][m])) << m;
+      } else {  // q = x: the slab is three runs of three cells along x
+        for (int r = 0; r < 3; ++r) mask |= occupied3(c + offset9_[d][3 * r]) << (3 * r);
       }
+      search(a, mask, c, offset9_[d], false, false, best, partner);
     } else {
-      int c[3];
-      c[d] = wrap(ahead);
-      for (int o1 = -1; o1 <= 1; ++o1) {
-        c[e1] = wrap(s.cc[e1] + o1);
-        for (int o2 = -1; o2 <= 1; ++o2) {
-          c[e2] = wrap(s.cc[e2] + o2);
-          scan_cell(a, c[0], c[2] * nc_ + c[1], best, partner);
+      int cells[9], m = 0, k[3];
+      std::uint32_t mask = 0;
+      k[d] = wrap(ahead);
+      for (int o1 = -1; o1 <= 1; ++o1)
+        for (int o2 = -1; o2 <= 1; ++o2, ++m) {
+          k[p] = wrap(s.cc[p] + o1);
+          k[q] = wrap(s.cc[q] + o2);
+          cells[m] = (k[2] * nc_ + k[1]) * nc_ + k[0];
+          mask |= static_cast<std::uint32_t>(occupied(cells[m])) << m;
         }
-      }
+      search(a, mask, 0, cells, true, false, best, partner);
     }
     set_collision(i, best, partner);
   }
@@ -414,7 +441,6 @@ class Engine {
     Slot& s = slot_[i];
     move_to_now(b);
     const int d = s.cross_dim(), dir = b.v[d] > 0 ? 1 : -1;
-    const std::int16_t old_cc[3] = {s.cc[0], s.cc[1], s.cc[2]};
     int c = s.cc[d] + dir;
     if (c == nc_) {
       c = 0;
@@ -424,7 +450,7 @@ class Engine {
       b.r[d] += L_;
     }
     s.cc[d] = static_cast<std::int16_t>(c);
-    cell_remove(i, old_cc);
+    cell_remove(i);
     cell_insert(i, s.cc);
     if (s.partner >= 0 && body_[s.partner].count != s.pcount)
       predict_collisions_full(i);
@@ -507,8 +533,7 @@ class Engine {
   void rebuild() {
     sort_by_cell();
     head_.assign(static_cast<std::size_t>(nc_) * nc_ * nc_, -1);
-    words_ = (static_cast<std::size_t>(nc_) + 63) / 64;
-    occ_.assign(static_cast<std::size_t>(nc_) * nc_ * words_, 0);
+    occ_.assign((static_cast<std::size_t>(nc_) * nc_ * nc_ + 63) / 64 + 1, 0);  // + 1: occupied3 may read past
     // Insert in reverse index order so every cell list runs in increasing index order.
     for (std::size_t k = N_; k-- > 0;) cell_insert(static_cast<std::int32_t>(k), slot_[k].cc);
     for (std::size_t i = 0; i < N_; ++i) {
@@ -813,7 +838,7 @@ class Engine {
 
   std::size_t memory_bytes() const {
     return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
-           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + occ_.capacity() * 8 + tau_last_.capacity() * 8 +
+           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + occ_.capacity() * 8 + candidates_.capacity() * 4 + tau_last_.capacity() * 8 +
            queue_.memory_bytes();
   }
 
@@ -830,8 +855,13 @@ class Engine {
   big_vector<std::array<double, 3>> w_;
   big_vector<Slot> slot_;
   big_vector<std::int32_t> head_, cprev_;
-  std::vector<std::uint64_t> occ_;  // occupancy bit per cell, rows of words_ words
-  std::size_t words_ = 1;
+  int offset27_[27] = {};     // cell-index offsets of the 3x3x3 neighbourhood (no wrap)
+  int offset9_[3][9] = {};    // of the 3x3 slab across dimension d, relative to the cell ahead
+  big_vector<std::uint64_t> occ_;  // occupancy bit per cell (by cell index)
+  mutable std::vector<std::int32_t> candidates_;  // scratch of the neighbour searches, N entries
+  // The two dimensions spanning the slab across d, x last where possible (runs of three along x).
+  static constexpr int slab_dims_[3][2] = {{2, 1}, {2, 0}, {1, 0}};
+  int stride_[3] = {1, 1, 1};  // cell-index step per dimension
   std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
   std::vector<double> tau_last_;
   EventQueue queue_;
