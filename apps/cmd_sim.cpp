@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -49,12 +50,28 @@ class ProgressBar {
     if (f >= 1.0) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }
+  /// Ends the bar's line early, so that an error message starts on a line of its own.
+  void interrupt() {
+    if (!enabled_) return;
+    std::lock_guard<std::mutex> lock(m_);
+    std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
 
  private:
   bool enabled_;
   std::mutex m_;
   std::chrono::steady_clock::time_point start_, last_{};
 };
+
+// How one run ended, for its metadata.
+void record_end(Metadata& m, const sim::RunResult& r) {
+  if (r.stopped_by == sim::RunResult::StoppedBy::tau_max) {
+    m.set("stopped_by", "tau_max");
+    return;
+  }
+  m.set("stopped_by", "inelastic collapse").set("stopped_at_tau", r.stopped_at_tau).set("stop_message", r.stop_message);
+}
 
 void run_sim(SimOptions& o) {
   o.p.N = o.N;
@@ -67,7 +84,19 @@ void run_sim(SimOptions& o) {
   prepare_output_directory(o.run.dir);
 
   ProgressBar bar;
-  const auto results = sim::run_replicas(o.p, o.run, o.replicas, o.threads, [&](double f) { bar(f); });
+  std::vector<sim::RunResult> results;
+  // A collapse still writes every row measured before it; the exception is rethrown after the files are written
+  // (exit 1, its one message on stderr).
+  std::exception_ptr collapse;
+  std::string collapse_message;
+  try {
+    results = sim::run_replicas(o.p, o.run, o.replicas, o.threads, [&](double f) { bar(f); });
+  } catch (const sim::RunCollapsed& e) {
+    results = e.results();
+    collapse = std::current_exception();
+    collapse_message = e.what();
+    bar.interrupt();
+  }
 
   Metadata meta = Metadata::for_command("sim");
   meta.material(o.p.material)
@@ -102,12 +131,30 @@ void run_sim(SimOptions& o) {
   if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
       Metadata mk = meta;
+      const sim::RunResult& r = results[static_cast<std::size_t>(k)];
       mk.set("stream", k);
-      write_table(mk, replica_rows(results[static_cast<std::size_t>(k)]), false,
+      record_end(mk, r);
+      write_table(mk, replica_rows(r), false,
                   (std::filesystem::path(o.run.dir) / fmt::format("replica_{:03d}", k) / "timeseries.csv").string());
     }
+  if (o.replicas == 1) {
+    record_end(meta, results[0]);
+  } else if (collapse) {
+    // The means stay means over all M replicas: they end at the last grid point every replica reached.
+    nlohmann::ordered_json which = nlohmann::ordered_json::array();
+    for (int k = 0; k < o.replicas; ++k)
+      if (results[static_cast<std::size_t>(k)].stopped_by == sim::RunResult::StoppedBy::collapse) which.push_back(k);
+    meta.set("stopped_by", "inelastic collapse")
+        .set("collapsed_replicas", which)
+        .set("stop_message", collapse_message)
+        .set("means_over", "all replicas, at the grid points every replica reached (each replica's own rows: "
+                           "replica_k/timeseries.csv)");
+  } else {
+    meta.set("stopped_by", "tau_max");
+  }
   const Table t = series_table(results, meta);
   write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
+  if (collapse) std::rethrow_exception(collapse);
 }
 
 RegisterCommand reg{"sim", [](CLI::App& parent) {

@@ -1,4 +1,5 @@
-# CLI tests of `roughcool sim`: restart identity byte for byte, replicas, bad input exits 2 without losing files.
+# CLI tests of `roughcool sim`: restart identity byte for byte, replicas, bad input exits 2 without losing files,
+# a collapsing run exits 1 but keeps the rows measured before the collapse.
 # Run as: cmake -DEXE=... -DWORK=... -P cli_sim.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
@@ -60,8 +61,43 @@ endif()
 # docs/sim.md, "The t_c model and inelastic collapse": eps = 0.05 collapses without t_c, runs with it.
 execute_process(COMMAND ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "inelastic collapse.*tau = 0.2055")
-  message(FATAL_ERROR "expected the documented collapse, got ${rc}: ${err}")
+string(STRIP "${err}" err)
+string(FIND "${err}" "\n" nl)
+if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "^roughcool: error: inelastic collapse.*tau = 0.2055")
+  message(FATAL_ERROR "expected the documented collapse (exit 1, one line), got ${rc}: ${err}")
+endif()
+# The collapsed run still writes its time series: every grid row before tau = 0.2055 (the last is 0.1995), none
+# after, and the metadata say why and where it stopped.
+file(STRINGS ${WORK}/c0/timeseries.csv rows REGEX "^[0-9]")
+file(STRINGS ${WORK}/c0/timeseries.csv last REGEX "^0.1995")
+file(STRINGS ${WORK}/c0/timeseries.csv later REGEX "^0.25")
+file(STRINGS ${WORK}/c0/timeseries.csv why REGEX "^# stopped_by: inelastic collapse$")
+file(STRINGS ${WORK}/c0/timeseries.csv where REGEX "^# stopped_at_tau: 0.2055")
+file(STRINGS ${WORK}/c0/timeseries.csv msg REGEX "^# stop_message: inelastic collapse: the collision rate diverged")
+list(LENGTH rows nrows)
+if(NOT nrows EQUAL 15 OR last STREQUAL "" OR NOT later STREQUAL "" OR why STREQUAL "" OR where STREQUAL ""
+   OR msg STREQUAL "")
+  message(FATAL_ERROR "the collapsed run's time series lacks its rows or its stop metadata (${nrows} rows)")
+endif()
+# Replicas: N = 500, eps = 0.1, mu = 0 collapses in stream 0 at tau = 1.92 (the library test's case); with
+# tau_max = 5 the other two reach the end. Exit 1; every replica file is written; the means end where replica 0 did.
+execute_process(COMMAND ${EXE} sim --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(STRIP "${err}" err)
+string(FIND "${err}" "\n" nl)
+if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "1 of 3 replicas collapsed; replica 0: inelastic collapse")
+  message(FATAL_ERROR "expected a collapse in replica 0 (exit 1, one line), got ${rc}: ${err}")
+endif()
+file(STRINGS ${WORK}/c2/timeseries.csv means REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/replica_000/timeseries.csv r0 REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/replica_001/timeseries.csv r1 REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/timeseries.csv which REGEX "^# collapsed_replicas: \\[0\\]$")
+file(STRINGS ${WORK}/c2/replica_001/timeseries.csv end1 REGEX "^# stopped_by: tau_max$")
+list(LENGTH means nm)
+list(LENGTH r0 n0)
+list(LENGTH r1 n1)
+if(NOT nm EQUAL n0 OR NOT n0 LESS n1 OR nm LESS 10 OR which STREQUAL "" OR end1 STREQUAL "")
+  message(FATAL_ERROR "collapsed replicas: means ${nm} rows, replica 0 ${n0}, replica 1 ${n1}; '${which}' '${end1}'")
 endif()
 run_ok(--eps 0.05 --mu 0.5 --beta0 0.5 --tc 1e-3 --tau-max 1e4 --out ${WORK}/c1)
 file(STRINGS ${WORK}/c1/timeseries.csv last REGEX "^10000,")

@@ -1,7 +1,9 @@
-// The protocol driver: restart identity, replica determinism, checkpoint corruption, time grid, bad input.
+// The protocol driver: restart identity, replica determinism, checkpoint corruption, time grid, bad input, and
+// runs stopped by inelastic collapse (the rows before it are kept, alone and among replicas).
 #include "roughcool/sim/run.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -158,4 +160,116 @@ TEST_CASE("run: time grid and bad options") {
   CHECK_THROWS_AS(validate(o), InvalidParameter);
   o.snapshot_tau = {};
   CHECK_THROWS_AS(run_replicas(small(), o, 0), InvalidParameter);
+}
+
+namespace {
+// Smooth (mu = 0) spheres at eps = 0.1, N = 500, seed 1: inelastic collapse at tau = 1.92, after 24 grid points
+// (measured; McNamara & Young 1994: collapse needs eps below a threshold, here well above 0.1 at N = 500).
+Params collapsing() {
+  Params p;
+  p.N = 500;
+  p.material = {0.1, 0.0, 0.5, -1.0, 0.4};
+  p.seed = 1;
+  return p;
+}
+// The rows a stopped run must hold: grid points strictly before the stop, in order, finite, and physically
+// sensible for smooth inelastic spheres (energy only decreases, spins stay zero, collision count grows).
+void check_rows_before(const RunResult& r, const RunOptions& o) {
+  const std::vector<double> grid = tau_grid(o);
+  std::size_t expected = 0;
+  while (expected < grid.size() && grid[expected] < r.stopped_at_tau) ++expected;
+  REQUIRE(r.rows.size() == expected);
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const Row& x = r.rows[i];
+    INFO("row " << i << " tau = " << x.tau);
+    CHECK(x.tau == grid[i]);
+    CHECK(std::isfinite(x.T));
+    CHECK(x.T > 0);
+    CHECK(x.R == 0);
+    if (i > 0) {
+      CHECK(x.tau > r.rows[i - 1].tau);
+      CHECK(x.T <= r.rows[i - 1].T);
+      CHECK(x.collisions_per_particle >= r.rows[i - 1].collisions_per_particle);
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("run: inelastic collapse stops the run with every row measured before it") {
+  const Params p = collapsing();
+  RunOptions o;
+  o.tau_max = 100;
+  o.checkpoint_seconds = 0;
+  o.dir = fresh_dir("collapse").string();
+  std::vector<RunResult> got;
+  try {
+    run(p, o);
+    FAIL("expected inelastic collapse");
+  } catch (const RunCollapsed& e) {
+    got = e.results();
+    CHECK(std::string(e.what()).find("inelastic collapse") != std::string::npos);
+  }
+  REQUIRE(got.size() == 1);
+  const RunResult& r = got[0];
+  CHECK(r.stopped_by == RunResult::StoppedBy::collapse);
+  CHECK(r.stop_message.find("inelastic collapse") != std::string::npos);
+  CHECK(r.stopped_at_tau > 0.1);  // not at the switch: there are rows to keep
+  CHECK(r.stopped_at_tau < o.tau_max);
+  check_rows_before(r, o);
+  CHECK(r.rows.size() > 10);
+  CHECK(r.rows[0].T == Approx(1.0).epsilon(1e-12));
+  // A RunCollapsed is a CollapseDetected (a SolverFailure): callers that want complete runs are unaffected.
+  CHECK_THROWS_AS(run(p, o), CollapseDetected);
+
+  // The checkpoint guarantee holds for a collapsing run too: resumed, it reaches the same collapse with the same
+  // rows (the trajectory from a synchronisation point is deterministic).
+  REQUIRE(fs::exists(fs::path(o.dir) / "checkpoint.bin"));
+  RunOptions again = o;
+  again.resume = true;
+  try {
+    run(p, again);
+    FAIL("expected inelastic collapse after resuming");
+  } catch (const RunCollapsed& e) {
+    REQUIRE(e.results().size() == 1);
+    const RunResult& s = e.results()[0];
+    CHECK(s.resumed);
+    CHECK(s.stopped_at_tau == r.stopped_at_tau);
+    CHECK(same_rows(s.rows, r.rows));
+  }
+}
+
+TEST_CASE("run: a collapsing replica keeps its rows; the others run to tau_max; means over the common rows") {
+  // Streams 0, 1, 2 of collapsing() collapse at tau = 1.92, 23.3, 9.15 (measured): with tau_max = 5 only
+  // replica 0 stops early.
+  const Params p = collapsing();
+  RunOptions o;
+  o.tau_max = 5;
+  const auto collect = [&](int threads) {
+    try {
+      run_replicas(p, o, 3, threads);
+    } catch (const RunCollapsed& e) {
+      CHECK(std::string(e.what()).find("1 of 3 replicas collapsed; replica 0: inelastic collapse") == 0);
+      return e.results();
+    }
+    FAIL("expected inelastic collapse");
+    return std::vector<RunResult>{};
+  };
+  const std::vector<RunResult> got = collect(2);
+  REQUIRE(got.size() == 3);
+  CHECK(got[0].stopped_by == RunResult::StoppedBy::collapse);
+  check_rows_before(got[0], o);
+  for (int k = 1; k < 3; ++k) {
+    CHECK(got[k].stopped_by == RunResult::StoppedBy::tau_max);
+    CHECK(got[k].rows.size() == tau_grid(o).size());
+  }
+  // Same results whatever the thread count, collapse or not.
+  const std::vector<RunResult> one = collect(1);
+  REQUIRE(one.size() == 3);
+  for (int k = 0; k < 3; ++k) CHECK(same_rows(one[k].rows, got[k].rows));
+  // The means are over all three replicas, at the grid points all of them reached.
+  const auto m = replica_means(got);
+  REQUIRE(m.size() == got[0].rows.size());
+  const std::size_t i = m.size() - 1;
+  CHECK(m[i][0] == got[0].rows[i].tau);
+  CHECK(m[i][1] == Approx((got[0].rows[i].T + got[1].rows[i].T + got[2].rows[i].T) / 3).epsilon(1e-14));
 }

@@ -162,45 +162,59 @@ RunResult run(const Params& params, const RunOptions& opts, const Progress& prog
   using clock = std::chrono::steady_clock;
   auto last_ckpt = clock::now();
   const double lmax = std::log1p(opts.tau_max);
-  for (std::size_t k = d.next_stop; k < stops.size(); ++k) {
-    const detail::StopPoint& sp = stops[k];
-    for (;;) {
-      const Simulation::Stop why = sim.advance(sp.tau);
-      if (why != Simulation::Stop::epoch) break;
-      if (opts.check) check_or_throw(sim);
-      if (progress) progress(std::log1p(sim.tau()) / lmax);
-      if (opts.checkpoints && !ckpt.empty() &&
-          std::chrono::duration<double>(clock::now() - last_ckpt).count() >= opts.checkpoint_seconds) {
-        d.next_stop = k;
-        detail::write_file_atomically(ckpt, encode_checkpoint(params, opts, d, sim));
-        last_ckpt = clock::now();
+  const auto finish = [&] {
+    res.rows = std::move(d.rows);
+    res.collisions = sim.collisions();
+    res.tc_elastic = sim.tc_elastic_collisions();
+  };
+  try {
+    for (std::size_t k = d.next_stop; k < stops.size(); ++k) {
+      const detail::StopPoint& sp = stops[k];
+      for (;;) {
+        const Simulation::Stop why = sim.advance(sp.tau);
+        if (why != Simulation::Stop::epoch) break;
+        if (opts.check) check_or_throw(sim);
+        if (progress) progress(std::log1p(sim.tau()) / lmax);
+        if (opts.checkpoints && !ckpt.empty() &&
+            std::chrono::duration<double>(clock::now() - last_ckpt).count() >= opts.checkpoint_seconds) {
+          d.next_stop = k;
+          detail::write_file_atomically(ckpt, encode_checkpoint(params, opts, d, sim));
+          last_ckpt = clock::now();
+        }
+      }
+      const Observables o = sim.observe();
+      if (sp.row) d.rows.push_back({sp.tau, o.T_tr, o.T_rot, o.collisions_per_particle});
+      if (sp.snap >= 0 && !opts.dir.empty()) {
+        Snapshot s;
+        s.N = params.N;
+        s.tau = sp.tau;
+        s.scale = sim.scale();
+        s.T_tr = o.T_tr;
+        s.T_rot = o.T_rot;
+        s.q = params.material.q;
+        s.seed = params.seed;
+        s.stream = params.stream;
+        s.collisions = sim.collisions();
+        sim.velocities(s.v, s.w);
+        const std::string f =
+            (std::filesystem::path(opts.dir) / snapshot_name(static_cast<std::size_t>(sp.snap), sp.tau)).string();
+        write_snapshot(f, s);
+        res.snapshots.push_back(f);
       }
     }
-    const Observables o = sim.observe();
-    if (sp.row) d.rows.push_back({sp.tau, o.T_tr, o.T_rot, o.collisions_per_particle});
-    if (sp.snap >= 0 && !opts.dir.empty()) {
-      Snapshot s;
-      s.N = params.N;
-      s.tau = sp.tau;
-      s.scale = sim.scale();
-      s.T_tr = o.T_tr;
-      s.T_rot = o.T_rot;
-      s.q = params.material.q;
-      s.seed = params.seed;
-      s.stream = params.stream;
-      s.collisions = sim.collisions();
-      sim.velocities(s.v, s.w);
-      const std::string f =
-          (std::filesystem::path(opts.dir) / snapshot_name(static_cast<std::size_t>(sp.snap), sp.tau)).string();
-      write_snapshot(f, s);
-      res.snapshots.push_back(f);
-    }
+  } catch (const CollapseDetected& e) {
+    // Keep what was measured: the rows and snapshots before the collapse. The checkpoint is left as it was (a
+    // resumed run would collapse again at the same point: the trajectory is deterministic).
+    finish();
+    res.stopped_by = RunResult::StoppedBy::collapse;
+    res.stopped_at_tau = sim.tau();
+    res.stop_message = e.what();
+    const std::string message = res.stop_message;
+    throw RunCollapsed(message, {std::move(res)});
   }
   if (opts.check) check_or_throw(sim);
   if (progress) progress(1.0);
-  res.rows = std::move(d.rows);
-  res.collisions = sim.collisions();
-  res.tc_elastic = sim.tc_elastic_collisions();
+  finish();
   return res;
 }
 
@@ -254,26 +268,44 @@ std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts
     p.stream = params.stream + static_cast<std::uint64_t>(k);
     RunOptions o = opts;
     if (replicas > 1 && !opts.dir.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
-    results[static_cast<std::size_t>(k)] = run(p, o, [&](double f) {
+    const auto progress_k = [&](double f) {
       if (!progress) return;
       std::lock_guard<std::mutex> lock(mtx);
       frac[static_cast<std::size_t>(k)] = f;
       double s = 0;
       for (double x : frac) s += x;
       progress(s / replicas);
-    });
+    };
+    try {
+      results[static_cast<std::size_t>(k)] = run(p, o, progress_k);
+    } catch (const RunCollapsed& e) {
+      results[static_cast<std::size_t>(k)] = e.results().front();  // the others run on
+    }
   });
-  return results;
+  // Collapse is reported after every replica has ended (other errors were rethrown above), in replica order.
+  int collapsed = 0, first = -1;
+  for (int k = 0; k < replicas; ++k)
+    if (results[static_cast<std::size_t>(k)].stopped_by == RunResult::StoppedBy::collapse) {
+      ++collapsed;
+      if (first < 0) first = k;
+    }
+  if (collapsed == 0) return results;
+  const std::string msg = replicas == 1 ? results[0].stop_message
+                                        : fmt::format("{} of {} replicas collapsed; replica {}: {}", collapsed, replicas,
+                                                      first, results[static_cast<std::size_t>(first)].stop_message);
+  throw RunCollapsed(msg, std::move(results));
 }
 
 std::vector<std::vector<double>> replica_means(const std::vector<RunResult>& r) {
   std::vector<std::vector<double>> out;
   if (r.empty()) return out;
-  const std::size_t M = r.size(), rows = r[0].rows.size();
+  const std::size_t M = r.size();
+  std::size_t rows = r[0].rows.size();  // the grid points every replica reached
+  for (const auto& rr : r) rows = std::min(rows, rr.rows.size());
   for (std::size_t i = 0; i < rows; ++i) {
     double m[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
     for (const auto& rr : r) {
-      const Row& x = rr.rows.at(i);
+      const Row& x = rr.rows[i];
       m[0] += x.T;
       m[1] += x.R;
       m[2] += x.collisions_per_particle;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "roughcool/sim/simulation.hpp"
@@ -40,20 +41,42 @@ struct RunResult {
   std::vector<std::string> snapshots;     ///< files written
   bool resumed = false;
   double resumed_from_tau = 0;
+  /// How the run ended. On collapse, `rows` and `snapshots` hold every grid point and snapshot before it.
+  enum class StoppedBy { tau_max, collapse };
+  StoppedBy stopped_by = StoppedBy::tau_max;
+  double stopped_at_tau = 0;              ///< tau at which the collapse was detected (a synchronisation point)
+  std::string stop_message;               ///< the CollapseDetected message; empty for StoppedBy::tau_max
+};
+
+/// Thrown by run() and run_replicas() when inelastic collapse stopped a replica. It is a CollapseDetected, so
+/// callers that only want complete runs see the old behaviour; callers that keep what was measured (the CLI)
+/// find it in results(): the one replica for run(), all replicas in order for run_replicas() (those that reached
+/// tau_max and those with stopped_by == collapse). what() is the first collapsed replica's message.
+class RunCollapsed : public CollapseDetected {
+ public:
+  RunCollapsed(const std::string& message, std::vector<RunResult> results)
+      : CollapseDetected(message), results_(std::move(results)) {}
+  const std::vector<RunResult>& results() const noexcept { return results_; }
+
+ private:
+  std::vector<RunResult> results_;
 };
 
 /// Progress callback: fraction done in [0, 1] (by log(1 + tau)).
 using Progress = std::function<void(double)>;
 
-/// One replica (params.stream is its stream id). Throws InputError for an unreadable or corrupt checkpoint.
+/// One replica (params.stream is its stream id). Throws InputError for an unreadable or corrupt checkpoint and
+/// RunCollapsed (with the rows measured before) on inelastic collapse. The checkpoint stays as last written.
 RunResult run(const Params& params, const RunOptions& opts, const Progress& progress = {});
 
 /// M replicas with stream ids 0..M-1 on `threads` threads (0 = all cores). Replica k writes into
-/// dir/replica_k when M > 1. Results come back in replica order, so output is independent of threads.
+/// dir/replica_k when M > 1. Results come back in replica order, so output is independent of threads. If any
+/// replica collapses, all replicas still run to their end, then RunCollapsed carries all results.
 std::vector<RunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads = 0,
                                     const Progress& progress = {});
 
-/// Mean and standard error over replicas at each grid point: tau, T, T_se, R, R_se, cpp, cpp_se.
+/// Mean and standard error over all replicas at each grid point: tau, T, T_se, R, R_se, cpp, cpp_se. Only the
+/// grid points every replica reached (all of them unless one collapsed), so each mean is over the same M runs.
 std::vector<std::vector<double>> replica_means(const std::vector<RunResult>& r);
 
 /// Name of the snapshot file for the k-th requested tau.
