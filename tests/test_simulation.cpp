@@ -1,11 +1,15 @@
 // The event-driven engine: conservation laws, Enskog's collision frequency, equipartition, Haff's law,
-// collapse detection and the t_c model, queue independence, bad input. Reference values come from
-// conservation laws and kinetic theory, never from earlier output of this code.
+// collapse detection and the t_c model, queue independence, cohesion in whole runs, bad input. Reference values
+// come from conservation laws and kinetic theory, never from earlier output of this code.
 #include "roughcool/sim/simulation.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
+#include <tuple>
+#include <vector>
+
+#include "roughcool/theory/hcs_montecarlo.hpp"
 
 using namespace roughcool;
 using namespace roughcool::sim;
@@ -13,6 +17,25 @@ using namespace roughcool::sim;
 namespace {
 Material elastic_smooth() { return {1.0, 0.0, 1.0, -1.0, 0.4}; }
 Material elastic_rough() { return {1.0, infinity, 1.0, -1.0, 0.4}; }
+
+// The cohesion tests' material: mu = 0.1 makes most contacts slide under plain Coulomb friction, so the cohesion
+// term of Eq. (31), kappa |g_n|^(-1/5), decides how much spin a collision makes.
+Material weak_friction() { return {0.7, 0.1, 0.5, -1.0, 0.4}; }
+
+// Mean and standard error (sample sd / sqrt(M)) of independent replicas.
+struct MeanSe {
+  double mean, se;
+};
+MeanSe mean_se(const std::vector<double>& x) {
+  const double m = [&] {
+    double s = 0;
+    for (double v : x) s += v;
+    return s / static_cast<double>(x.size());
+  }();
+  double s2 = 0;
+  for (double v : x) s2 += (v - m) * (v - m);
+  return {m, std::sqrt(s2 / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()))};
+}
 }  // namespace
 
 TEST_CASE("simulation: elastic smooth spheres conserve energy and momentum over 1e6 collisions, no overlaps") {
@@ -214,4 +237,136 @@ TEST_CASE("simulation: the cohesion conversion kappa_sim = kappa S^(6/5) makes t
   CHECK(ob.beta == Approx(oa.beta).epsilon(1e-12));
   CHECK((b.v1 / S - a.v1).norm() < 1e-12);
   CHECK((b.w2 / S - a.w2).norm() < 1e-12);
+}
+
+TEST_CASE("simulation: strong cohesion makes every contact stick: the run is the run at mu = inf through rescales") {
+  // Eq. (31): a contact slides only if |g_t| > mu [(1 + eps)|g_n| + kappa |g_n|^(-1/5)] / (2 eta0). With mu = 0.1,
+  // eta0 = q (1 + beta0) / (2 (1 + q)) = 0.214 and kappa = 100 (physical units) that needs |g_t| > 16 at T = 1
+  // (|g_n| < 6): probability ~ exp(-16^2 / 4) ~ 1e-28 per collision, and less as the gas cools (the cohesion term
+  // grows relative to the velocities, as T^(-3/5)). So every collision applies beta0: the trajectory must be that
+  // of the constant-beta rule (mu = inf, the rule's other branch) bit for bit. epoch = 1 rescales early: S ~ 4.5
+  // at tau = 80, so kappa S^(6/5) is used; a conversion with S^(-6/5) (kappa 28 times too small in physical units
+  // at the end) would let contacts slide and break the identity (emulated by reloading the state at every rescale
+  // with the wrong kappa: T = 0.016779 instead of 0.016798). A missing conversion (kappa used on the scaled
+  // velocities) keeps every contact sticking here (emulated: still identical); the rescaling test below catches it.
+  // Measured at tau = 80: T = 0.01680, R = 0.01865 (both runs); with kappa = 0, T = 0.01824, R = 0.01299.
+  Params p;
+  p.N = 1000;
+  p.material = weak_friction();
+  p.cohesion.kappa = 100;
+  p.equilibration = 20;
+  p.epoch = 1;
+  p.seed = 13;
+  Params q = p;
+  q.material.mu = infinity;
+  q.cohesion.kappa = 0;
+  Simulation a(p), b(q);
+  a.equilibrate();
+  b.equilibrate();
+  a.run_to_tau(80.0);
+  b.run_to_tau(80.0);
+  CHECK(a.scale() > 2.0);  // at least one rescale: the kappa conversion was used
+  std::vector<double> va, wa, vb, wb;
+  a.velocities(va, wa);
+  b.velocities(vb, wb);
+  CHECK(a.collisions() == b.collisions());
+  CHECK(va == vb);
+  CHECK(wa == wb);
+  CHECK(a.observe().T_rot > 0.5 * a.observe().T_tr);  // rough enough to matter: spins hold a large energy share
+}
+
+TEST_CASE("simulation: with cohesion the initial cooling follows the kinetic theory's Monte Carlo rates") {
+  // Right after the switch the velocities are Maxwellian (T = 1, R = 0) and, in elastic equilibrium, uncorrelated
+  // with the positions, so the event-driven rates at tau -> 0 are the Enskog rates: hcs_rates_montecarlo
+  // samples Maxwellian pairs through the same CollisionRule, with Eq. (31) in physical units, and shares nothing
+  // else with the engine. The curvature up to tau = 0.5 is taken into account by integrating dT/dtau,
+  // dR/dtau with those rates (Heun, two steps; step error ~ 1e-4 relative, measured against four steps). What is
+  // left is the non-Gaussian part of the distribution built up by tau = 0.5 (0.4 collisions per particle) and the
+  // Carnahan-Starling contact value (0.2%).
+  // Measured: sim (1 - T)/tau = 0.2136 +- 0.0018, R/tau = 0.03732 +- 0.00033 against theory 0.2123, 0.03709.
+  // Sensitivity (the theory's initial dR/dtau is 0.0156 at kappa = 0, 0.0421 at kappa = 3, 0.0722 at kappa = 6):
+  // the simulation with kappa = 2.4 or 3.6 instead of 3 gives R/tau = 0.0321 or 0.0427 (+- 0.0003), more than
+  // 15 standard errors off; with kappa = 0, 0.0140.
+  const Material m = weak_friction();
+  const double kappa = 3.0, tau = 0.5;
+  const int replicas = 16;
+  std::vector<double> loss, spin;
+  for (int k = 0; k < replicas; ++k) {
+    Params p;
+    p.N = 4000;
+    p.material = m;
+    p.cohesion.kappa = kappa;
+    p.equilibration = 20;  // melts the lattice; the velocities are Maxwellian from the start
+    p.seed = 200;
+    p.stream = static_cast<std::uint64_t>(k);
+    Simulation s(p);
+    s.equilibrate();
+    s.run_to_tau(tau);
+    CHECK(s.scale() == 1.0);  // no rescale yet: kappa enters as given
+    loss.push_back((1.0 - s.observe().T_tr) / tau);
+    spin.push_back(s.observe().T_rot / tau);
+  }
+  const MeanSe sim_loss = mean_se(loss), sim_spin = mean_se(spin);
+
+  MonteCarloOptions mc;
+  mc.samples = 500000;
+  mc.seed = 17;
+  mc.cohesion.kappa = kappa;
+  double T = 1.0, R = 0.0, se_T = 0, se_R = 0;
+  const double h = tau / 2;
+  for (int step = 0; step < 2; ++step) {
+    const MonteCarloRates r1 = hcs_rates_montecarlo(m, T, R, mc);
+    const MonteCarloRates r2 = hcs_rates_montecarlo(m, T + h * r1.dT_dtau, R + h * r1.dR_dtau, mc);
+    T += 0.5 * h * (r1.dT_dtau + r2.dT_dtau);
+    R += 0.5 * h * (r1.dR_dtau + r2.dR_dtau);
+    se_T += 0.5 * h * std::hypot(r1.se_dT, r2.se_dT);  // correlated across steps at worst: add linearly
+    se_R += 0.5 * h * std::hypot(r1.se_dR, r2.se_dR);
+  }
+  const double theory_loss = (1.0 - T) / tau, theory_spin = R / tau;
+  INFO("sim (1-T)/tau " << sim_loss.mean << " +- " << sim_loss.se << ", R/tau " << sim_spin.mean << " +- "
+                        << sim_spin.se << "; theory " << theory_loss << " +- " << se_T / tau << ", " << theory_spin
+                        << " +- " << se_R / tau);
+  // 4 combined standard errors (~3.5% of either rate).
+  CHECK(std::abs(sim_loss.mean - theory_loss) < 4 * std::hypot(sim_loss.se, se_T / tau));
+  CHECK(std::abs(sim_spin.mean - theory_spin) < 4 * std::hypot(sim_spin.se, se_R / tau));
+}
+
+TEST_CASE("simulation: with cohesion rescaled and unrescaled runs agree (the kappa S^(6/5) conversion)") {
+  // Hard spheres without cohesion are scale invariant; Eq. (31) is not (kappa has units velocity^(6/5)), so the
+  // engine, which rescales velocities by S, must hand the rule kappa S^(6/5). Reference: the same runs with
+  // epoch = 1e9, i.e. no synchronisation point and so no rescale (S = 1, kappa used as given). 16 replicas each,
+  // compared at tau = 40 (S ~ 2.1 after one rescale near tau = 12) within 4 combined standard errors
+  // (~0.8% each).
+  // Measured: rescaled T = 0.03829 +- 0.00026, R = 0.03166 +- 0.00025; unrescaled T = 0.03879 +- 0.00028,
+  // R = 0.03125 +- 0.00025. Emulating a missing conversion (reloading the state at every rescale with
+  // kappa S^(-6/5)) gives R = 0.02772 +- 0.00031, 9 standard errors off; kappa = 0 gives T = 0.0539, R = 0.0195.
+  auto run = [](double epoch) {
+    std::vector<double> T, R;
+    double S = 0;
+    for (int k = 0; k < 16; ++k) {
+      Params p;
+      p.N = 1000;
+      p.material = weak_friction();
+      p.cohesion.kappa = 3.0;
+      p.equilibration = 20;
+      p.epoch = epoch;
+      p.seed = 100;
+      p.stream = static_cast<std::uint64_t>(k);
+      Simulation s(p);
+      s.equilibrate();
+      s.run_to_tau(40.0);
+      T.push_back(s.observe().T_tr);
+      R.push_back(s.observe().T_rot);
+      S = std::max(S, s.scale());
+    }
+    return std::tuple{mean_se(T), mean_se(R), S};
+  };
+  const auto [Ta, Ra, Sa] = run(1.0);
+  const auto [Tb, Rb, Sb] = run(1e9);
+  INFO("rescaled T " << Ta.mean << " +- " << Ta.se << " R " << Ra.mean << " +- " << Ra.se << "; unrescaled T "
+                     << Tb.mean << " +- " << Tb.se << " R " << Rb.mean << " +- " << Rb.se);
+  CHECK(Sa > 1.5);   // the conversion was used ...
+  CHECK(Sb == 1.0);  // ... and not in the reference
+  CHECK(std::abs(Ta.mean - Tb.mean) < 4 * std::hypot(Ta.se, Tb.se));
+  CHECK(std::abs(Ra.mean - Rb.mean) < 4 * std::hypot(Ra.se, Rb.se));
 }
