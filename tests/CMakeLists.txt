@@ -12,7 +12,8 @@ function(roughcool_add_test name)
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE roughcool_catch_main ${arg_LIBS})
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 300)
+  # -w NoTests: a test name that ctest cannot pass to Catch (e.g. one with a ";") fails instead of running nothing.
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT 300)
 endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)

@@ -238,7 +238,7 @@ TEST_CASE("run: inelastic collapse stops the run with every row measured before 
   }
 }
 
-TEST_CASE("run: a collapsing replica keeps its rows; the others run to tau_max; means over the common rows") {
+TEST_CASE("run: a collapsing replica keeps its rows, the others run to tau_max, means over the common rows") {
   // Streams 0, 1, 2 of collapsing() collapse at tau = 1.92, 23.3, 9.15 (measured): with tau_max = 5 only
   // replica 0 stops early.
   const Params p = collapsing();

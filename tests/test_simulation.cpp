@@ -161,7 +161,7 @@ TEST_CASE("simulation: calendar queue and binary heap give bit-identical traject
   CHECK(wa == wb);
 }
 
-TEST_CASE("simulation: rescaling keeps physical temperatures; cumulative scale grows as the gas cools") {
+TEST_CASE("simulation: rescaling keeps physical temperatures and the cumulative scale grows as the gas cools") {
   Params p;
   p.N = 1000;
   p.material = {0.7, infinity, 0.5, -1.0, 0.4};
@@ -177,7 +177,7 @@ TEST_CASE("simulation: rescaling keeps physical temperatures; cumulative scale g
   CHECK(s.check_invariants().ok());
 }
 
-TEST_CASE("simulation: inelastic collapse is detected; the t_c model prevents it") {
+TEST_CASE("simulation: inelastic collapse is detected and the t_c model prevents it") {
   // eps = 0.05 smooth spheres collapse within tau < 1 (McNamara & Young 1994: the collapse needs eps below a
   // threshold that grows with density); with t_c = 1e-3 the same run cools on through Haff's regime.
   Params p;
