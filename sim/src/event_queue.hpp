@@ -101,7 +101,7 @@ class EventQueue {
     if (!(t < std::numeric_limits<double>::infinity())) return never;
     const double x = (t - t0_) * inv_dt_;
     if (!(x < static_cast<double>(never))) return never;
-    return std::max(cur_, static_cast<std::int64_t>(std::floor(x)));
+    return std::max(cur_, static_cast<std::int64_t>(x));  // x >= 0 (no event lies before t0): truncation is floor
   }
 
   void push_front(std::int32_t i, std::int32_t* h) {

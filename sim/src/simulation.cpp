@@ -210,21 +210,6 @@ class Engine {
   }
 
   // ---------------------------------------------------------------- prediction (const)
-  // Time until two unit-diameter spheres at separation dr with relative velocity dv touch, or inf.
-  // Stable root: dt = dd / (-b + sqrt(b^2 - v^2 dd)). Overlapping and approaching pairs (dd <= 0, b < 0) collide
-  // at once. Written without branches (both roots of the cases are computed, then selected): whether a pair
-  // approaches is a coin toss that a branch predictor cannot learn.
-  static double contact_time(const double dr[3], const double dv[3]) {
-    const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
-    const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
-    const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
-    const double disc = bb * bb - vv * dd;
-    // For an approaching pair (bb < 0) the root has the sign of dd, so max(., 0) is the "at once" of overlaps.
-    const double t = std::max(dd / (std::sqrt(std::max(disc, 0.0)) - bb), 0.0);
-    const std::uint64_t valid = std::uint64_t{0} - static_cast<std::uint64_t>((bb < 0) & (disc >= 0));
-    return std::bit_cast<double>((std::bit_cast<std::uint64_t>(t) & valid) | (std::bit_cast<std::uint64_t>(inf) & ~valid));
-  }
-
   // Next crossing of each pair of faces of i's cell (absolute times), from i's position at t_now_.
   void predict_crossing(std::int32_t i) {
     const Body& b = body_[i];
@@ -252,21 +237,6 @@ class Engine {
     const double ta = t_now_ - a.t;
     return {{a.r[0] + a.v[0] * ta, a.r[1] + a.v[1] * ta, a.r[2] + a.v[2] * ta}, {a.v[0], a.v[1], a.v[2]}, i};
   }
-  // Time from now until the probe and j touch, or inf. `Periodic`: the nearest image of j (only needed when the
-  // neighbourhood wraps around the box; an interior neighbourhood holds no images).
-  template <bool Periodic>
-  double predict_probe(const Probe& a, std::int32_t j) const {
-    const Body& b = body_[j];
-    const double tb = t_now_ - b.t;
-    double dr[3], dv[3];
-    for (int d = 0; d < 3; ++d) {
-      const double x = a.r[d] - (b.r[d] + b.v[d] * tb);
-      dr[d] = Periodic ? min_image(x) : x;
-      dv[d] = a.v[d] - b.v[d];
-    }
-    return contact_time(dr, dv);
-  }
-
   // The members of up to 27 distinct cells: at most N particles, the size of the buffer.
   struct Candidates {
     std::int32_t* j;
@@ -293,17 +263,55 @@ class Engine {
     stats_cells_ += static_cast<std::uint64_t>(cells);
   }
 
+  // Best partner among the candidates, in two passes. The first computes everything but the root and keeps,
+  // without branching, the pairs that approach, will touch and might beat `best`: for an approaching pair the
+  // root lies in [dd / (2|bb|), dd / |bb|], so dd >= 2|bb| best rules a pair out without a square root (the
+  // margin 1e-9 keeps every pair the root could accept). The second takes the roots of the few kept pairs.
   template <bool Periodic>
-  void evaluate(const Probe& a, const Candidates& c, double& best, std::int32_t& partner) const {
-    for (int m = 0; m < c.n; ++m) {
-      const std::int32_t j = c.j[m];
-      double dt = predict_probe<Periodic>(a, j);
-      dt = j == a.i ? inf : dt;
-      if (dt < best) {
-        best = dt;
-        partner = j;
+  void evaluate(const Probe& a, const Candidates& c, double& best_io, std::int32_t& partner_io) const {
+    const Body* const body = body_.data();
+    const double now = t_now_, L = L_, halfL = halfL_;
+    double best = best_io;
+    std::int32_t partner = partner_io;
+    constexpr int chunk = 64;
+    double kb[chunk], kd[chunk], kq[chunk];
+    std::int32_t kj[chunk];
+    for (int start = 0; start < c.n; start += chunk) {
+      const int end = std::min(c.n, start + chunk);
+      int kept = 0;
+      const double bound = -2.0 * (1.0 + 1e-9) * best;
+      for (int k = start; k < end; ++k) {
+        const std::int32_t j = c.j[k];
+        const Body& b = body[j];
+        const double tb = now - b.t;
+        double dr[3], dv[3];
+        for (int d = 0; d < 3; ++d) {
+          double x = a.r[d] - (b.r[d] + b.v[d] * tb);
+          if constexpr (Periodic) x = x > halfL ? x - L : (x < -halfL ? x + L : x);
+          dr[d] = x;
+          dv[d] = a.v[d] - b.v[d];
+        }
+        const double bb = dr[0] * dv[0] + dr[1] * dv[1] + dr[2] * dv[2];
+        const double dd = dr[0] * dr[0] + dr[1] * dr[1] + dr[2] * dr[2] - 1.0;
+        const double vv = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+        const double disc = bb * bb - vv * dd;
+        kb[kept] = bb;
+        kd[kept] = dd;
+        kq[kept] = disc;
+        kj[kept] = j;
+        kept += (bb < 0) & (disc >= 0) & (dd < bound * bb) & (j != a.i);
+      }
+      for (int k = 0; k < kept; ++k) {
+        // the stable root; overlapping approaching pairs (dd <= 0) collide at once
+        const double t = std::max(kd[k] / (std::sqrt(kq[k]) - kb[k]), 0.0);
+        if (t < best) {
+          best = t;
+          partner = kj[k];
+        }
       }
     }
+    best_io = best;
+    partner_io = partner;
   }
 
   void search(const Probe& a, std::uint32_t mask, int base, const int* cell, bool periodic, bool own_cell,
