@@ -576,10 +576,12 @@ class Engine {
     synchronise();  // before any rescaling: the epoch's duration is converted with the old S
     check_epoch_energy();
     if (rate_ratio > p_.collapse_ratio) {
+      const std::string rate = std::isfinite(rate_ratio) ? fmt::format("at {:.3g} times Enskog's rate", rate_ratio)
+                                                         : std::string("in zero time");
       throw CollapseDetected(fmt::format(
-          "inelastic collapse: the collision rate diverged ({} collisions per particle at {:.3g} times "
-          "Enskog's rate, limit {}) at tau = {:.6g}; use the t_c model (--tc) or a larger eps",
-          p_.epoch, rate_ratio, p_.collapse_ratio, tau_now()));
+          "inelastic collapse: the collision rate diverged ({} collisions per particle {}, limit {} times "
+          "Enskog's rate) at tau = {:.6g}; use the t_c model (--tc) or a larger eps",
+          p_.epoch, rate, p_.collapse_ratio, tau_now()));
     }
     if (switched_) {
       // Free cooling: hard spheres are scale invariant, so velocities and angular velocities are multiplied by s
