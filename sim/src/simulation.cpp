@@ -119,6 +119,7 @@ class Engine {
     nc_ = static_cast<int>(std::floor(L_));  // cell width L/nc >= 1 = diameter
     if (nc_ > 30000) nc_ = 30000;           // int16 cell coordinates
     cw_ = L_ / nc_;
+    interior_span_ = nc_ >= 4 ? static_cast<unsigned>(nc_ - 2) : 0u;
     stride_[0] = 1;
     stride_[1] = nc_;
     stride_[2] = nc_ * nc_;
@@ -327,7 +328,7 @@ class Engine {
 
   // Cell coordinate x has a neighbour on both sides without wrapping. With nc >= 4 an interior neighbourhood spans
   // less than L/2 in every dimension, so the direct separation is the nearest image.
-  bool interior(int x) const { return nc_ >= 4 && x >= 1 && x < nc_ - 1; }
+  bool interior(int x) const { return static_cast<unsigned>(x - 1) < interior_span_; }
 
   void predict_collisions_full(std::int32_t i) {
     const std::int16_t* cc = slot_[i].cc;
@@ -631,6 +632,9 @@ class Engine {
       t_now_ = queue_.key(i);
       if (s.coll_t <= s.cross_t()) {
         const std::int32_t j = s.partner;
+        __builtin_prefetch(&slot_[j]);  // needed after the collision; its address is known now
+        __builtin_prefetch(&w_[i]);
+        __builtin_prefetch(&w_[j]);
         if (body_[j].count != s.pcount) {  // stale: j collided since the prediction
           ++stats_stale_;
           predict_collisions_full(i);
@@ -872,6 +876,7 @@ class Engine {
   // The two dimensions spanning the slab across d, x last where possible (runs of three along x).
   static constexpr int slab_dims_[3][2] = {{2, 1}, {2, 0}, {1, 0}};
   int stride_[3] = {1, 1, 1};  // cell-index step per dimension
+  unsigned interior_span_ = 0;  // nc - 2 interior coordinates 1 ... nc - 2 (none when nc < 4)
   std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
   std::vector<double> tau_last_;
   EventQueue queue_;
