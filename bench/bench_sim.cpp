@@ -1,7 +1,9 @@
 // Collisions per CPU-second of the event-driven engine at phi = 0.101 (docs/bench/sim.md).
 // Usage: bench_sim [N ...] [--repeats R] [--collisions-per-particle C] [--warmup W] [--epoch E] [--calendar-only]
 // For every N: elastic smooth spheres and Walton cooling (eps 0.9, mu 0.5, beta0 0.5), each with the calendar
-// queue and with the binary-heap variant, measured side by side in the same process; medians over R repeats.
+// queue and with the binary-heap variant. The variants run in turn within every round (round r runs all of
+// them with seed 12345 + r), so that slow drifts of a shared machine hit them alike; reported are the medians
+// over the rounds and the medians of the per-round ratios Walton / smooth and calendar / heap.
 #include <fmt/format.h>
 #include <time.h>
 
@@ -14,71 +16,106 @@
 
 using namespace roughcool;
 
-static double cpu_seconds() {
+namespace {
+
+double cpu_seconds() {
   timespec ts;
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Variant {
+  bool walton;
+  sim::QueueKind queue;
+  std::vector<double> rates;
+  std::size_t bytes = 0;
+};
+
+struct Options {
+  int repeats = 3;
+  double cpp = 4.0;     // collisions per particle measured
+  double epoch = 20.0;
+  double warmup = 10.0;  // collisions per particle from the lattice start before measuring
+  bool stats = false;
+};
+
+double measure(std::size_t N, Variant& var, const Options& o, std::uint64_t seed) {
+  sim::Params p;
+  p.N = N;
+  p.phi = 0.101;
+  p.queue = var.queue;
+  p.seed = seed;
+  p.material = var.walton ? Material{0.9, 0.5, 0.5, -1.0, 0.4} : Material{1.0, 0.0, 1.0, -1.0, 0.4};
+  p.epoch = o.epoch;
+  p.equilibration = o.warmup;  // warm-up (elastic smooth), leaves the lattice
+  sim::Simulation s(p);
+  s.equilibrate();
+  const auto n = static_cast<std::uint64_t>(o.cpp * static_cast<double>(N) / 2);
+  const auto st0 = s.stats();
+  const double t0 = cpu_seconds();
+  s.run_collisions(n);
+  const double t1 = cpu_seconds();
+  const auto st1 = s.stats();
+  if (o.stats) {
+    const auto per = [&](std::uint64_t a, std::uint64_t b) { return static_cast<double>(b - a) / static_cast<double>(n); };
+    fmt::print("# N {} {}: per collision: stale {:.3f} crossings {:.3f} occupied cells {:.2f} pair tests {:.2f} "
+               "roots {:.2f}\n",
+               N, var.walton ? "walton" : "smooth", per(st0.stale_events, st1.stale_events),
+               per(st0.crossings, st1.crossings), per(st0.cells_scanned, st1.cells_scanned),
+               per(st0.pair_tests, st1.pair_tests), per(st0.roots, st1.roots));
+  }
+  var.bytes = s.memory_bytes();
+  return static_cast<double>(n) / (t1 - t0);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::size_t> Ns;
-  int repeats = 3;
-  double cpp = 4.0;
-  double epoch = 20.0;
-  double warmup = 10.0;  // collisions per particle from the lattice start before measuring  // collisions per particle measured (after 10 per particle of warm-up)
+  Options o;
   std::vector<sim::QueueKind> queues{sim::QueueKind::calendar, sim::QueueKind::binary_heap};
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
-    if (s == "--repeats") repeats = std::atoi(argv[++a]);
-    else if (s == "--collisions-per-particle") cpp = std::atof(argv[++a]);
+    if (s == "--repeats") o.repeats = std::atoi(argv[++a]);
+    else if (s == "--collisions-per-particle") o.cpp = std::atof(argv[++a]);
     else if (s == "--calendar-only") queues = {sim::QueueKind::calendar};
-    else if (s == "--epoch") epoch = std::atof(argv[++a]);
-    else if (s == "--warmup") warmup = std::atof(argv[++a]);
+    else if (s == "--epoch") o.epoch = std::atof(argv[++a]);
+    else if (s == "--warmup") o.warmup = std::atof(argv[++a]);
     else Ns.push_back(static_cast<std::size_t>(std::atof(s.c_str())));
   }
+  o.stats = std::getenv("BENCH_STATS") != nullptr;
   if (Ns.empty()) Ns = {3250, 32000};
-  fmt::print("# phi = 0.101; medians of {} repeats; {} collisions per particle measured after {} of warm-up\n",
-             repeats, cpp, warmup);
-  fmt::print("{:>8} {:>8} {:>9} {:>14} {:>10} {:>12}\n", "N", "model", "queue", "coll/CPU-s", "min..max", "bytes/part");
+  fmt::print("# phi = 0.101; {} rounds, variants interleaved; {} collisions per particle measured after {} of warm-up\n",
+             o.repeats, o.cpp, o.warmup);
+  fmt::print("{:>8} {:>8} {:>9} {:>12} {:>20} {:>11}\n", "N", "model", "queue", "coll/CPU-s", "min..max", "bytes/part");
   for (std::size_t N : Ns) {
-    for (int model = 0; model < 2; ++model) {
-      for (auto q : queues) {
-        std::vector<double> rates;
-        std::size_t bytes = 0;
-        for (int r = 0; r < repeats; ++r) {
-          sim::Params p;
-          p.N = N;
-          p.phi = 0.101;
-          p.queue = q;
-          p.seed = 12345 + static_cast<std::uint64_t>(r);
-          if (model == 0) {
-            p.material = {1.0, 0.0, 1.0, -1.0, 0.4};  // elastic smooth
-          } else {
-            p.material = {0.9, 0.5, 0.5, -1.0, 0.4};  // Walton cooling
-          }
-          p.epoch = epoch;
-          p.equilibration = warmup;  // warm-up (elastic smooth), leaves the lattice
-          sim::Simulation s(p);
-          s.equilibrate();
-          const auto n = static_cast<std::uint64_t>(cpp * static_cast<double>(N) / 2);
-          const auto st0 = s.stats();
-          const double t0 = cpu_seconds();
-          s.run_collisions(n);
-          const double t1 = cpu_seconds();
-          const auto st1 = s.stats();
-          if (r == 0 && std::getenv("BENCH_STATS"))
-            fmt::print("# per collision: stale {:.3f} crossings {:.3f} cells {:.2f} pair tests {:.2f}\n",
-                       double(st1.stale_events - st0.stale_events) / n, double(st1.crossings - st0.crossings) / n,
-                       double(st1.cells_scanned - st0.cells_scanned) / n, double(st1.pair_tests - st0.pair_tests) / n);
-          rates.push_back(static_cast<double>(n) / (t1 - t0));
-          bytes = s.memory_bytes();
-        }
-        std::sort(rates.begin(), rates.end());
-        fmt::print("{:>8} {:>8} {:>9} {:>14.4g} {:>4.3g}..{:<4.3g} {:>12.1f}\n", N, model == 0 ? "smooth" : "walton",
-                   q == sim::QueueKind::calendar ? "calendar" : "heap", rates[rates.size() / 2], rates.front(),
-                   rates.back(), static_cast<double>(bytes) / static_cast<double>(N));
-        std::fflush(stdout);
-      }
+    std::vector<Variant> vars;
+    for (bool walton : {false, true})
+      for (auto q : queues) vars.push_back({walton, q, {}, 0});
+    for (int r = 0; r < o.repeats; ++r)
+      for (auto& v : vars) v.rates.push_back(measure(N, v, o, 12345 + static_cast<std::uint64_t>(r)));
+    for (const auto& v : vars) {
+      const auto [lo, hi] = std::minmax_element(v.rates.begin(), v.rates.end());
+      fmt::print("{:>8} {:>8} {:>9} {:>12.4g} {:>9.3g}..{:<9.3g} {:>11.1f}\n", N, v.walton ? "walton" : "smooth",
+                 v.queue == sim::QueueKind::calendar ? "calendar" : "heap", median(v.rates), *lo, *hi,
+                 static_cast<double>(v.bytes) / static_cast<double>(N));
     }
+    // Per-round ratios (same seed, adjacent in time).
+    const auto ratio = [&](const Variant& a, const Variant& b) {
+      std::vector<double> q;
+      for (int r = 0; r < o.repeats; ++r) q.push_back(a.rates[r] / b.rates[r]);
+      return median(q);
+    };
+    fmt::print("# N {}: cost of a Walton collision / a smooth one (calendar): {:.3f}", N, ratio(vars[0], vars[queues.size()]));
+    if (queues.size() == 2)
+      fmt::print("; calendar / heap rate: smooth {:.2f}, walton {:.2f}", ratio(vars[0], vars[1]), ratio(vars[2], vars[3]));
+    fmt::print("\n");
+    std::fflush(stdout);
   }
 }

@@ -302,6 +302,7 @@ class Engine {
         kj[kept] = j;
         kept += (bb < 0) & (disc >= 0) & (dd < bound * bb) & (j != a.i);
       }
+      stats_roots_ += static_cast<std::uint64_t>(kept);
       for (int k = 0; k < kept; ++k) {
         // the stable root; overlapping approaching pairs (dd <= 0) collide at once
         const double t = std::max(kd[k] / (std::sqrt(kq[k]) - kb[k]), 0.0);
@@ -880,7 +881,7 @@ class Engine {
   std::vector<std::int32_t> id_;  // original particle number of each storage slot (storage is kept cell-sorted)
   std::vector<double> tau_last_;
   EventQueue queue_;
-  mutable std::uint64_t stats_stale_ = 0, stats_cross_ = 0, stats_cells_ = 0, stats_pairs_ = 0;
+  mutable std::uint64_t stats_stale_ = 0, stats_cross_ = 0, stats_cells_ = 0, stats_pairs_ = 0, stats_roots_ = 0;
 };
 
 }  // namespace detail
@@ -942,7 +943,7 @@ Simulation Simulation::load_state(const Params& p, const std::string& in, std::s
 bool Simulation::at_sync_point() const { return e_->at_sync_; }
 std::size_t Simulation::memory_bytes() const { return e_->memory_bytes(); }
 EngineStats Simulation::stats() const {
-  return {e_->stats_stale_, e_->stats_cross_, e_->stats_cells_, e_->stats_pairs_};
+  return {e_->stats_stale_, e_->stats_cross_, e_->stats_cells_, e_->stats_pairs_, e_->stats_roots_};
 }
 
 }  // namespace roughcool::sim

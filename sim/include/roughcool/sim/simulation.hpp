@@ -77,6 +77,7 @@ class CollapseDetected : public SolverFailure {
 /// Work counters of the engine.
 struct EngineStats {
   std::uint64_t stale_events = 0, crossings = 0, cells_scanned = 0, pair_tests = 0;
+  std::uint64_t roots = 0;  ///< pair tests that needed the square root (approaching, touching, could win)
 };
 
 namespace detail {
