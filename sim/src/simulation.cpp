@@ -8,8 +8,8 @@
 //    re-predicted; i's own entry is re-predicted whenever i collides, so its own counter needs no check;
 //  * after a crossing only the 9 newly adjacent cells are searched when the stored collision is still valid;
 //  * every `epoch` collisions per particle all particles are synchronised; there the velocities are rescaled
-//    (free cooling), invariants and the collapse criterion are checked, cell lists and the queue are rebuilt in
-//    index order, and checkpoints may be taken: everything after a synchronisation point is a function of the
+//    (free cooling), invariants and the collapse criterion are checked, storage is re-sorted along a Morton curve
+//    of the cells, cell lists and the queue are rebuilt in storage order, and checkpoints may be taken: everything after a synchronisation point is a function of the
 //    state saved there, which is what makes resumed runs bit-identical.
 #include "roughcool/sim/simulation.hpp"
 
@@ -331,6 +331,14 @@ class Engine {
   // less than L/2 in every dimension, so the direct separation is the nearest image.
   bool interior(int x) const { return static_cast<unsigned>(x - 1) < interior_span_; }
 
+  // The list heads of the 9 rows of cells around i (interior cells only): a hint to the memory system.
+  void prefetch_neighbourhood(std::int32_t i) const {
+    const std::int16_t* cc = slot_[i].cc;
+    if (!(interior(cc[0]) && interior(cc[1]) && interior(cc[2]))) return;
+    const int c0 = cell_index(cc);
+    for (int r = 0; r < 9; ++r) __builtin_prefetch(&head_[static_cast<std::size_t>(c0 + offset27_[3 * r])]);
+  }
+
   void predict_collisions_full(std::int32_t i) {
     const std::int16_t* cc = slot_[i].cc;
     const Probe a = probe(i);
@@ -644,6 +652,7 @@ class Engine {
         }
         collide(i, j);
         ++done;
+        prefetch_neighbourhood(j);  // its list heads arrive while i searches
         predict_collisions_full(i);
         predict_crossing(i);
         predict_collisions_full(j);
