@@ -5,8 +5,9 @@
 //
 // Calendar mode: a Paul-type calendar queue (G. Paul, J. Comput. Phys. 221 (2007) 615): nb buckets of width dt
 // form a "year" window; events beyond it wait in an overflow list that is redistributed once per year. Each
-// bucket is an intrusive doubly-linked list (O(1) insert and delete); the current bucket is scanned for its
-// minimum (it holds a few events by the choice of dt). Heap mode: an indexed binary heap, O(log N).
+// bucket is an intrusive singly-linked list (O(1) insert, deletion by a walk over the bucket's few events), the
+// overflow list a doubly-linked one; the current bucket is scanned for its minimum (it holds a few events by the
+// choice of dt). Heap mode: an indexed binary heap, O(log N).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -104,10 +105,17 @@ class EventQueue {
     return std::max(cur_, static_cast<std::int64_t>(x));  // x >= 0 (no event lies before t0): truncation is floor
   }
 
+  // The overflow list is doubly linked (it can be long). Buckets hold a few events each and are singly linked:
+  // an insertion then writes no neighbour's node (a cache miss each in large systems), and a deletion finds its
+  // predecessor by a walk from the head, over nodes that top() has usually just read.
   void push_front(std::int32_t i, std::int32_t* h) {
     node_[i].prev = -1;
     node_[i].next = *h;
     if (*h >= 0) node_[*h].prev = i;
+    *h = i;
+  }
+  void push_front_bucket(std::int32_t i, std::int32_t* h) {
+    node_[i].next = *h;
     *h = i;
   }
 
@@ -117,7 +125,7 @@ class EventQueue {
     if (k < cur_ + static_cast<std::int64_t>(nb_)) {
       node_[i].where = in_bucket;
       ++in_window_;
-      push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
+      push_front_bucket(i, &head_[k & static_cast<std::int64_t>(mask_)]);
     } else {
       node_[i].where = in_overflow;
       push_front(i, &overflow_);
@@ -125,15 +133,18 @@ class EventQueue {
   }
 
   void unlink(std::int32_t i) {
-    const bool bucket = node_[i].where == in_bucket;
-    if (node_[i].prev >= 0)
-      node_[node_[i].prev].next = node_[i].next;
-    else if (bucket)
-      head_[node_[i].bucket & static_cast<std::int64_t>(mask_)] = node_[i].next;
-    else
-      overflow_ = node_[i].next;
-    if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
-    if (bucket) --in_window_;
+    if (node_[i].where == in_bucket) {
+      std::int32_t* link = &head_[node_[i].bucket & static_cast<std::int64_t>(mask_)];
+      while (*link != i) link = &node_[*link].next;
+      *link = node_[i].next;
+      --in_window_;
+    } else {
+      if (node_[i].prev >= 0)
+        node_[node_[i].prev].next = node_[i].next;
+      else
+        overflow_ = node_[i].next;
+      if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
+    }
     node_[i].where = nowhere;
   }
 
@@ -147,7 +158,7 @@ class EventQueue {
       if (k < cur_ + static_cast<std::int64_t>(nb_)) {
         node_[i].where = in_bucket;
         ++in_window_;
-        push_front(i, &head_[k & static_cast<std::int64_t>(mask_)]);
+        push_front_bucket(i, &head_[k & static_cast<std::int64_t>(mask_)]);
       } else {
         push_front(i, &overflow_);
       }
