@@ -161,6 +161,31 @@ TEST_CASE("simulation: calendar queue and binary heap give bit-identical traject
   CHECK(wa == wb);
 }
 
+TEST_CASE("simulation: the two queues agree bit for bit also in a clustering gas with crowded buckets") {
+  // eps = 0.05 with the t_c model: clusters form, collision rates grow far above the bucket width's estimate,
+  // buckets crowd and the overflow list is redistributed often; the calendar must still return the exact minimum.
+  Params p;
+  p.N = 500;
+  p.material = {0.05, 0.5, 0.5, -1.0, 0.4};
+  p.tc = 1e-3;
+  p.equilibration = 20;
+  p.seed = 4;
+  Simulation a(p);
+  p.queue = QueueKind::binary_heap;
+  Simulation b(p);
+  a.equilibrate();
+  b.equilibrate();
+  a.run_to_tau(1e6);  // 131 collisions per particle, 1329 of 32697 made elastic by t_c (measured)
+  b.run_to_tau(1e6);
+  CHECK(a.tc_elastic_collisions() > 0);  // the clustering regime was reached
+  std::vector<double> va, wa, vb, wb;
+  a.velocities(va, wa);
+  b.velocities(vb, wb);
+  CHECK(a.collisions() == b.collisions());
+  CHECK(va == vb);
+  CHECK(wa == wb);
+}
+
 TEST_CASE("simulation: rescaling keeps physical temperatures and the cumulative scale grows as the gas cools") {
   Params p;
   p.N = 1000;
