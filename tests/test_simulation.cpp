@@ -175,7 +175,7 @@ TEST_CASE("simulation: the two queues agree bit for bit also in a clustering gas
   Simulation b(p);
   a.equilibrate();
   b.equilibrate();
-  a.run_to_tau(1e6);  // 131 collisions per particle, 1329 of 32697 made elastic by t_c (measured)
+  a.run_to_tau(1e6);  // 127 collisions per particle, 1345 of 31650 made elastic by t_c (measured with the CLI)
   b.run_to_tau(1e6);
   CHECK(a.tc_elastic_collisions() > 0);  // the clustering regime was reached
   std::vector<double> va, wa, vb, wb;
