@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "huge_pages.hpp"
@@ -89,6 +90,13 @@ class EventQueue {
         if (node_[i].key < node_[best].key || (node_[i].key == node_[best].key && i < best)) best = i;
       return best;
     }
+  }
+
+  /// Likely owners of the events after i (a guess for prefetching, calendar mode only): i's successor in its
+  /// bucket and the first event of the next bucket; -1 where there is none.
+  std::pair<std::int32_t, std::int32_t> likely_next(std::int32_t i) const {
+    if (heap_mode_ || node_[i].where != in_bucket) return {-1, -1};
+    return {node_[i].next, head_[(cur_ + 1) & static_cast<std::int64_t>(mask_)]};
   }
 
   std::size_t memory_bytes() const {

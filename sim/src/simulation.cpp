@@ -637,6 +637,15 @@ class Engine {
       const std::int32_t i = queue_.top();
       if (i < 0 || !(queue_.key(i) <= t_stop)) return Simulation::Stop::time;
       at_sync_ = false;
+      {
+        // Start fetching the records of the events likely to come next while this one is processed.
+        const auto [n1, n2] = queue_.likely_next(i);
+        for (const std::int32_t k : {n1, n2})
+          if (k >= 0) {
+            __builtin_prefetch(&slot_[k]);
+            __builtin_prefetch(&body_[k]);
+          }
+      }
       Slot& s = slot_[i];
       t_now_ = queue_.key(i);
       if (s.coll_t <= s.cross_t()) {
