@@ -12,7 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <utility>
+#include <array>
 #include <vector>
 
 #include "huge_pages.hpp"
@@ -93,10 +93,11 @@ class EventQueue {
   }
 
   /// Likely owners of the events after i (a guess for prefetching, calendar mode only): i's successor in its
-  /// bucket and the first event of the next bucket; -1 where there is none.
-  std::pair<std::int32_t, std::int32_t> likely_next(std::int32_t i) const {
-    if (heap_mode_ || node_[i].where != in_bucket) return {-1, -1};
-    return {node_[i].next, head_[(cur_ + 1) & static_cast<std::int64_t>(mask_)]};
+  /// bucket and the first events of the next two buckets; -1 where there is none.
+  std::array<std::int32_t, 3> likely_next(std::int32_t i) const {
+    if (heap_mode_ || node_[i].where != in_bucket) return {-1, -1, -1};
+    return {node_[i].next, head_[(cur_ + 1) & static_cast<std::int64_t>(mask_)],
+            head_[(cur_ + 2) & static_cast<std::int64_t>(mask_)]};
   }
 
   std::size_t memory_bytes() const {

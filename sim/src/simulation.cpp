@@ -639,8 +639,7 @@ class Engine {
       at_sync_ = false;
       {
         // Start fetching the records of the events likely to come next while this one is processed.
-        const auto [n1, n2] = queue_.likely_next(i);
-        for (const std::int32_t k : {n1, n2})
+        for (const std::int32_t k : queue_.likely_next(i))
           if (k >= 0) {
             __builtin_prefetch(&slot_[k]);
             __builtin_prefetch(&body_[k]);
