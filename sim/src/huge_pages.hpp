@@ -22,9 +22,11 @@ struct HugePageAllocator {
   template <class U>
   HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
 
+  static constexpr std::align_val_t small_alignment{alignof(T) > 64 ? alignof(T) : 64};
+
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < huge) return static_cast<T*>(::operator new(bytes, std::align_val_t{alignof(T) > 64 ? alignof(T) : 64}));
+    if (bytes < huge) return static_cast<T*>(::operator new(bytes, small_alignment));
     const std::size_t rounded = (bytes + huge - 1) / huge * huge;
     void* p = std::aligned_alloc(huge, rounded);
     if (!p) throw std::bad_alloc();
@@ -35,7 +37,7 @@ struct HugePageAllocator {
   }
   void deallocate(T* p, std::size_t n) noexcept {
     if (n * sizeof(T) < huge)
-      ::operator delete(p, std::align_val_t{alignof(T) > 64 ? alignof(T) : 64});
+      ::operator delete(p, small_alignment);
     else
       std::free(p);
   }

@@ -8,9 +8,10 @@
 //    re-predicted; i's own entry is re-predicted whenever i collides, so its own counter needs no check;
 //  * after a crossing only the 9 newly adjacent cells are searched when the stored collision is still valid;
 //  * every `epoch` collisions per particle all particles are synchronised; there the velocities are rescaled
-//    (free cooling), invariants and the collapse criterion are checked, storage is re-sorted along a Morton curve
-//    of the cells, cell lists and the queue are rebuilt in storage order, and checkpoints may be taken: everything after a synchronisation point is a function of the
-//    state saved there, which is what makes resumed runs bit-identical.
+//    (free cooling), invariants and the collapse criterion are checked, storage is re-sorted along a Morton
+//    curve of the cells, cell lists and the queue are rebuilt in storage order, and checkpoints may be taken:
+//    everything after a synchronisation point is a function of the state saved there, which is what makes
+//    resumed runs bit-identical.
 #include "roughcool/sim/simulation.hpp"
 
 #include "byte_codec.hpp"
@@ -128,7 +129,8 @@ class Engine {
         for (int dx = -1; dx <= 1; ++dx) offset27_[m++] = dz * stride_[2] + dy * stride_[1] + dx;
     for (int d = 0; d < 3; ++d)
       for (int m = 0, o1 = -1; o1 <= 1; ++o1)
-        for (int o2 = -1; o2 <= 1; ++o2) offset9_[d][m++] = o1 * stride_[slab_dims_[d][0]] + o2 * stride_[slab_dims_[d][1]];
+        for (int o2 = -1; o2 <= 1; ++o2)
+          offset9_[d][m++] = o1 * stride_[slab_dims_[d][0]] + o2 * stride_[slab_dims_[d][1]];
     nu_ = collision_nu(p_.phi);
     inertia_ = p_.material.q / 4.0;
     // Collisions per particle count both partners: n collisions per particle = n N / 2 collisions.
@@ -870,7 +872,8 @@ class Engine {
 
   std::size_t memory_bytes() const {
     return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
-           (id_.capacity() + cprev_.capacity() + head_.capacity()) * 4 + occ_.capacity() * 8 + candidates_.capacity() * 4 + tau_last_.capacity() * 8 +
+           (id_.capacity() + cprev_.capacity() + head_.capacity() + candidates_.capacity()) * 4 + occ_.capacity() * 8 +
+           tau_last_.capacity() * 8 +
            queue_.memory_bytes();
   }
 
