@@ -59,13 +59,17 @@ if(NOT before STREQUAL after)
 endif()
 
 # docs/sim.md, "The t_c model and inelastic collapse": eps = 0.05 collapses without t_c, runs with it.
-execute_process(COMMAND ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-string(STRIP "${err}" err)
-string(FIND "${err}" "\n" nl)
-if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "^roughcool: error: inelastic collapse.*tau = 0.2055")
-  message(FATAL_ERROR "expected the documented collapse (exit 1, one line), got ${rc}: ${err}")
-endif()
+# A failing command must exit 1 with exactly one line on stderr, matching `pattern`.
+function(expect_one_line_failure pattern)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" nl)
+  if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "expected exit 1 with one line matching '${pattern}', got ${rc}: ${err}")
+  endif()
+endfunction()
+expect_one_line_failure("^roughcool: error: inelastic collapse.*tau = 0.2055"
+                        ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0)
 # The collapsed run still writes its time series: every grid row before tau = 0.2055 (the last is 0.1995), none
 # after, and the metadata say why and where it stopped.
 file(STRINGS ${WORK}/c0/timeseries.csv rows REGEX "^[0-9]")
@@ -81,13 +85,8 @@ if(NOT nrows EQUAL 15 OR last STREQUAL "" OR NOT later STREQUAL "" OR why STREQU
 endif()
 # Replicas: N = 500, eps = 0.1, mu = 0 collapses in stream 0 at tau = 1.92 (the library test's case); with
 # tau_max = 5 the other two reach the end. Exit 1; every replica file is written; the means end where replica 0 did.
-execute_process(COMMAND ${EXE} sim --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2
-                RESULT_VARIABLE rc ERROR_VARIABLE err)
-string(STRIP "${err}" err)
-string(FIND "${err}" "\n" nl)
-if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "1 of 3 replicas collapsed; replica 0: inelastic collapse")
-  message(FATAL_ERROR "expected a collapse in replica 0 (exit 1, one line), got ${rc}: ${err}")
-endif()
+expect_one_line_failure("1 of 3 replicas collapsed; replica 0: inelastic collapse"
+                        ${EXE} sim --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2)
 file(STRINGS ${WORK}/c2/timeseries.csv means REGEX "^[0-9]")
 file(STRINGS ${WORK}/c2/replica_000/timeseries.csv r0 REGEX "^[0-9]")
 file(STRINGS ${WORK}/c2/replica_001/timeseries.csv r1 REGEX "^[0-9]")

@@ -139,51 +139,47 @@ TEST_CASE("simulation: smooth inelastic spheres follow Haff's law before cluster
   CHECK(r.ok());
 }
 
-TEST_CASE("simulation: calendar queue and binary heap give bit-identical trajectories") {
-  // Both queues return the exact minimum (time, index), so the event sequence cannot depend on the queue.
-  Params p;
-  p.N = 800;
-  p.material = {0.8, 0.3, 0.4, -1.0, 0.4};
-  p.equilibration = 20;
-  p.seed = 9;
+// Runs p with the calendar queue and with the binary heap to tau and checks that the trajectories are identical.
+// Both queues return the exact minimum (time, index), so the event sequence cannot depend on the queue.
+static void check_queues_agree(Params p, double tau) {
+  p.queue = QueueKind::calendar;
   Simulation a(p);
   p.queue = QueueKind::binary_heap;
   Simulation b(p);
   a.equilibrate();
   b.equilibrate();
-  a.run_to_tau(30.0);
-  b.run_to_tau(30.0);
+  a.run_to_tau(tau);
+  b.run_to_tau(tau);
   std::vector<double> va, wa, vb, wb;
   a.velocities(va, wa);
   b.velocities(vb, wb);
   CHECK(a.collisions() == b.collisions());
+  CHECK(a.tc_elastic_collisions() == b.tc_elastic_collisions());
   CHECK(va == vb);
   CHECK(wa == wb);
+  if (p.tc > 0) CHECK(a.tc_elastic_collisions() > 0);  // the clustering regime was reached
+}
+
+TEST_CASE("simulation: calendar queue and binary heap give bit-identical trajectories") {
+  Params p;
+  p.N = 800;
+  p.material = {0.8, 0.3, 0.4, -1.0, 0.4};
+  p.equilibration = 20;
+  p.seed = 9;
+  check_queues_agree(p, 30.0);
 }
 
 TEST_CASE("simulation: the two queues agree bit for bit also in a clustering gas with crowded buckets") {
   // eps = 0.05 with the t_c model: clusters form, collision rates grow far above the bucket width's estimate,
   // buckets crowd and the overflow list is redistributed often; the calendar must still return the exact minimum.
+  // To tau = 1e6: 127 collisions per particle, 1345 of 31650 made elastic by t_c (measured with the CLI).
   Params p;
   p.N = 500;
   p.material = {0.05, 0.5, 0.5, -1.0, 0.4};
   p.tc = 1e-3;
   p.equilibration = 20;
   p.seed = 4;
-  Simulation a(p);
-  p.queue = QueueKind::binary_heap;
-  Simulation b(p);
-  a.equilibrate();
-  b.equilibrate();
-  a.run_to_tau(1e6);  // 127 collisions per particle, 1345 of 31650 made elastic by t_c (measured with the CLI)
-  b.run_to_tau(1e6);
-  CHECK(a.tc_elastic_collisions() > 0);  // the clustering regime was reached
-  std::vector<double> va, wa, vb, wb;
-  a.velocities(va, wa);
-  b.velocities(vb, wb);
-  CHECK(a.collisions() == b.collisions());
-  CHECK(va == vb);
-  CHECK(wa == wb);
+  check_queues_agree(p, 1e6);
 }
 
 TEST_CASE("simulation: rescaling keeps physical temperatures and the cumulative scale grows as the gas cools") {
