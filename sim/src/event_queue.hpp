@@ -9,10 +9,10 @@
 // overflow list a doubly-linked one; the current bucket is scanned for its minimum (it holds a few events by the
 // choice of dt). Heap mode: an indexed binary heap, O(log N).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <array>
 #include <vector>
 
 #include "huge_pages.hpp"
@@ -211,7 +211,7 @@ class EventQueue {
     std::int32_t next = -1, prev = -1;
     std::uint8_t where = 0;
   };
-  big_vector<Node> node_;  // one 32-byte node per particle: an update touches one cache line
+  big_vector<Node> node_;  // one 32-byte node per particle
   // calendar
   big_vector<std::int32_t> head_;
   std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
