@@ -5,8 +5,9 @@
 //
 // Calendar mode: a Paul-type calendar queue (G. Paul, J. Comput. Phys. 221 (2007) 615): nb buckets of width dt
 // form a "year" window; events beyond it wait in an overflow list that is redistributed once per year. Each
-// bucket is an intrusive singly-linked list (O(1) insert, deletion by a walk over the bucket's few events), the
-// overflow list a doubly-linked one; the current bucket is scanned for its minimum (it holds a few events by the
+// bucket is an intrusive singly-linked list (O(1) insert, deletion by a walk over the bucket's few events); the
+// overflow is an array of particles with O(1) swap-removal, so the scans at year boundaries make independent
+// reads (prefetched ahead) instead of chasing links; the current bucket is scanned for its minimum (it holds a few events by the
 // choice of dt). Heap mode: an indexed binary heap, O(log N).
 #include <algorithm>
 #include <array>
@@ -39,7 +40,7 @@ class EventQueue {
     inv_dt_ = (dt > 0 && std::isfinite(dt)) ? 1.0 / dt : 1.0;
     cur_ = 0;
     in_window_ = 0;
-    overflow_ = -1;
+    overflow_.clear();
   }
 
   double key(std::int32_t i) const { return node_[i].key; }
@@ -73,7 +74,10 @@ class EventQueue {
       if (in_window_ == 0) {
         // Jump to the year of the earliest overflow event.
         std::int64_t kmin = never;
-        for (std::int32_t i = overflow_; i >= 0; i = node_[i].next) kmin = std::min(kmin, node_[i].bucket);
+        for (std::size_t p = 0; p < overflow_.size(); ++p) {
+          prefetch_overflow(p);
+          kmin = std::min(kmin, node_[overflow_[p]].bucket);
+        }
         if (kmin >= never) return -1;
         cur_ = kmin - (kmin & static_cast<std::int64_t>(mask_));
         redistribute();
@@ -101,7 +105,8 @@ class EventQueue {
   }
 
   std::size_t memory_bytes() const {
-    return node_.capacity() * sizeof(Node) + head_.capacity() * 4 + heap_.capacity() * 4 + pos_.capacity() * 4;
+    return node_.capacity() * sizeof(Node) + head_.capacity() * 4 + overflow_.capacity() * 4 +
+           heap_.capacity() * 4 + pos_.capacity() * 4;
   }
 
  private:
@@ -114,18 +119,26 @@ class EventQueue {
     return std::max(cur_, static_cast<std::int64_t>(x));  // x >= 0 (no event lies before t0): truncation is floor
   }
 
-  // The overflow list is doubly linked (it can be long). Buckets hold a few events each and are singly linked:
-  // an insertion then writes no neighbour's node (a cache miss each in large systems), and a deletion finds its
-  // predecessor by a walk from the head, over nodes that top() has usually just read.
-  void push_front(std::int32_t i, std::int32_t* h) {
-    node_[i].prev = -1;
-    node_[i].next = *h;
-    if (*h >= 0) node_[*h].prev = i;
-    *h = i;
-  }
+  // Buckets hold a few events each and are singly linked: an insertion then writes no neighbour's node (a cache
+  // miss each in large systems), and a deletion finds its predecessor by a walk from the head, over nodes that
+  // top() has usually just read.
   void push_front_bucket(std::int32_t i, std::int32_t* h) {
     node_[i].next = *h;
     *h = i;
+  }
+  void push_overflow(std::int32_t i) {
+    node_[i].where = in_overflow;
+    node_[i].place = static_cast<std::int32_t>(overflow_.size());
+    overflow_.push_back(i);
+  }
+  // The scans over overflow_ read the nodes of its entries in turn: each is fetched 16 entries ahead.
+  void prefetch_overflow(std::size_t p) const {
+    if (p + 16 < overflow_.size()) __builtin_prefetch(&node_[overflow_[p + 16]]);
+  }
+  void remove_overflow_at(std::size_t p) {
+    overflow_[p] = overflow_.back();
+    node_[overflow_[p]].place = static_cast<std::int32_t>(p);
+    overflow_.pop_back();
   }
 
   void link(std::int32_t i) {
@@ -136,8 +149,7 @@ class EventQueue {
       ++in_window_;
       push_front_bucket(i, &head_[k & static_cast<std::int64_t>(mask_)]);
     } else {
-      node_[i].where = in_overflow;
-      push_front(i, &overflow_);
+      push_overflow(i);
     }
   }
 
@@ -148,30 +160,26 @@ class EventQueue {
       *link = node_[i].next;
       --in_window_;
     } else {
-      if (node_[i].prev >= 0)
-        node_[node_[i].prev].next = node_[i].next;
-      else
-        overflow_ = node_[i].next;
-      if (node_[i].next >= 0) node_[node_[i].next].prev = node_[i].prev;
+      remove_overflow_at(static_cast<std::size_t>(node_[i].place));
     }
     node_[i].where = nowhere;
   }
 
   // At a year boundary all overflow events lie at or beyond it; move those inside the new year's window.
   void redistribute() {
-    std::int32_t i = overflow_;
-    overflow_ = -1;
-    while (i >= 0) {
-      const std::int32_t nx = node_[i].next;
+    const std::int64_t end = cur_ + static_cast<std::int64_t>(nb_);
+    for (std::size_t p = 0; p < overflow_.size();) {
+      prefetch_overflow(p);
+      const std::int32_t i = overflow_[p];
       const std::int64_t k = node_[i].bucket;
-      if (k < cur_ + static_cast<std::int64_t>(nb_)) {
+      if (k < end) {
+        remove_overflow_at(p);  // brings the last entry to p: p is examined again
         node_[i].where = in_bucket;
         ++in_window_;
-        push_front_bucket(i, &head_[k & static_cast<std::int64_t>(mask_)]);
+        push_front_bucket(i, &head_[static_cast<std::size_t>(k) & mask_]);
       } else {
-        push_front(i, &overflow_);
+        ++p;
       }
-      i = nx;
     }
   }
 
@@ -208,15 +216,16 @@ class EventQueue {
   struct Node {
     double key = std::numeric_limits<double>::infinity();
     std::int64_t bucket = 0;
-    std::int32_t next = -1, prev = -1;
+    std::int32_t next = -1;   // successor in the bucket
+    std::int32_t place = -1;  // index in overflow_ while there
     std::uint8_t where = 0;
   };
   big_vector<Node> node_;  // one 32-byte node per particle
   // calendar
   big_vector<std::int32_t> head_;
+  std::vector<std::int32_t> overflow_;  // events beyond the year's window; node.place is the index of each
   std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
   std::int64_t cur_ = 0;
-  std::int32_t overflow_ = -1;
   double t0_ = 0, inv_dt_ = 1;
   // heap
   std::vector<std::int32_t> heap_, pos_;

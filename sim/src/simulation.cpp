@@ -138,7 +138,6 @@ class Engine {
     body_.resize(N_);
     w_.resize(N_);
     slot_.resize(N_);
-    cprev_.resize(N_);
     id_.resize(N_);
     candidates_.resize(N_);
     for (std::size_t i = 0; i < N_; ++i) id_[i] = static_cast<std::int32_t>(i);
@@ -192,23 +191,20 @@ class Engine {
   double min_image(double d) const { return d > halfL_ ? d - L_ : (d < -halfL_ ? d + L_ : d); }
 
   // Cells are addressed as (x, row = z nc + y); c = row nc + x. No integer division on the event path.
+  // Cell lists are singly linked: a cell holds 0.2 particles on average at phi = 0.1, so a removal finds its
+  // predecessor at once, and an insertion writes no other particle's record.
   void cell_insert(std::int32_t i, const std::int16_t cc[3]) {
     const int c = cell_index(cc);
     slot_[i].cell = c;
     occ_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
-    cprev_[i] = -1;
     body_[i].cnext = head_[c];
-    if (head_[c] >= 0) cprev_[head_[c]] = i;
     head_[c] = i;
   }
   void cell_remove(std::int32_t i) {
     const int c = slot_[i].cell;
-    const std::int32_t nx = body_[i].cnext;
-    if (cprev_[i] >= 0)
-      body_[cprev_[i]].cnext = nx;
-    else
-      head_[c] = nx;
-    if (nx >= 0) cprev_[nx] = cprev_[i];
+    std::int32_t* link = &head_[c];
+    while (*link != i) link = &body_[*link].cnext;
+    *link = body_[i].cnext;
     if (head_[c] < 0) occ_[static_cast<std::size_t>(c) >> 6] &= ~(std::uint64_t{1} << (c & 63));
   }
 
@@ -872,7 +868,7 @@ class Engine {
 
   std::size_t memory_bytes() const {
     return body_.capacity() * sizeof(Body) + w_.capacity() * 24 + slot_.capacity() * sizeof(Slot) +
-           (id_.capacity() + cprev_.capacity() + head_.capacity() + candidates_.capacity()) * 4 + occ_.capacity() * 8 +
+           (id_.capacity() + head_.capacity() + candidates_.capacity()) * 4 + occ_.capacity() * 8 +
            tau_last_.capacity() * 8 +
            queue_.memory_bytes();
   }
@@ -889,7 +885,7 @@ class Engine {
   big_vector<Body> body_;
   big_vector<std::array<double, 3>> w_;
   big_vector<Slot> slot_;
-  big_vector<std::int32_t> head_, cprev_;
+  big_vector<std::int32_t> head_;
   int offset27_[27] = {};     // cell-index offsets of the 3x3x3 neighbourhood (no wrap)
   int offset9_[3][9] = {};    // of the 3x3 slab across dimension d, relative to the cell ahead
   big_vector<std::uint64_t> occ_;  // occupancy bit per cell (by cell index)
