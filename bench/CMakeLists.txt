@@ -18,3 +18,6 @@ roughcool_add_bench(bench_dsmc roughcool::sim fmt::fmt)
 
 # Raw integrators: work-precision on Haff and a 2-D cooling-like problem (docs/bench/integrators.md).
 roughcool_add_bench(bench_integrators roughcool::theory fmt::fmt Boost::headers)
+
+# Memory latency and parallelism of the machine, for reading the simulator's scaling (docs/bench/sim.md).
+roughcool_add_bench(bench_memory fmt::fmt)
