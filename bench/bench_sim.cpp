@@ -5,6 +5,7 @@
 // them with seed 12345 + r), so that slow drifts of a shared machine hit them alike; reported are the medians
 // over the rounds and the medians of the per-round ratios Walton / smooth and calendar / heap.
 #include <fmt/format.h>
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
@@ -93,6 +94,14 @@ int main(int argc, char** argv) {
   if (Ns.empty()) Ns = {3250, 32000};
   fmt::print("# phi = 0.101; {} rounds, variants interleaved; {} collisions per particle measured after {} of warm-up\n",
              o.repeats, o.cpp, o.warmup);
+  // The machine's cores differ in speed (docs/bench/sim.md): say where this ran, and whether it was pinned.
+  cpu_set_t cpus;
+  if (sched_getaffinity(0, sizeof cpus, &cpus) == 0) {
+    std::string list;
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &cpus)) list += (list.empty() ? "" : ",") + std::to_string(c);
+    fmt::print("# allowed cpus: {} (pin with taskset -c 0 for comparable figures)\n", list);
+  }
   fmt::print("{:>8} {:>8} {:>9} {:>12} {:>20} {:>11}\n", "N", "model", "queue", "coll/CPU-s", "min..max", "bytes/part");
   for (std::size_t N : Ns) {
     std::vector<Variant> vars;
