@@ -5,7 +5,9 @@
 // For each size: one random cyclic permutation of 64-byte lines (on 2 MiB huge pages where the kernel grants them,
 // as the engine's arrays), walked (a) as one chain of dependent loads and (b) as 16 independent chains at once.
 #include <fmt/format.h>
+#ifdef __linux__
 #include <sys/mman.h>
+#endif
 #include <time.h>
 
 #include <algorithm>
@@ -23,6 +25,8 @@ double seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+volatile std::uint64_t sink;
+
 struct alignas(64) Line {
   std::uint64_t next;
   std::uint64_t pad[7];
@@ -32,7 +36,14 @@ struct alignas(64) Line {
 
 int main(int argc, char** argv) {
   std::vector<double> sizes_mb;
-  for (int a = 1; a < argc; ++a) sizes_mb.push_back(std::atof(argv[a]));
+  for (int a = 1; a < argc; ++a) {
+    const double mb = std::atof(argv[a]);
+    if (!(mb > 0 && mb <= 1e5)) {
+      fmt::print(stderr, "bench_memory: size = '{}' is out of range: allowed (0, 1e5] MB\n", argv[a]);
+      return 2;
+    }
+    sizes_mb.push_back(mb);
+  }
   if (sizes_mb.empty()) sizes_mb = {0.5, 4, 30, 200};
   constexpr std::size_t huge = std::size_t{2} << 20;
   constexpr int chains = 16;
@@ -42,8 +53,13 @@ int main(int argc, char** argv) {
     const std::size_t n = std::max<std::size_t>(64, static_cast<std::size_t>(mb * 1e6) / sizeof(Line));
     const std::size_t bytes = (n * sizeof(Line) + huge - 1) / huge * huge;
     auto* line = static_cast<Line*>(std::aligned_alloc(huge, bytes));
-    if (!line) return 2;
+    if (!line) {
+      fmt::print(stderr, "bench_memory: cannot allocate {} MB\n", mb);
+      return 2;
+    }
+#ifdef __linux__
     madvise(line, bytes, MADV_HUGEPAGE);
+#endif
     std::vector<std::uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
     std::mt19937_64 rng(12345);
@@ -63,10 +79,9 @@ int main(int argc, char** argv) {
       for (auto& x : q) x = line[x].next;
     const double parallel_ns = (seconds() - t0) / static_cast<double>(loads) * 1e9;
 
-    std::uint64_t sink = p;
-    for (const auto x : q) sink ^= x;
-    fmt::print("{:>10.1f} {:>16.1f} {:>22.1f} {:>8.1f}{}\n", mb, chain_ns, parallel_ns, chain_ns / parallel_ns,
-               sink == ~std::uint64_t{0} ? " " : "");  // sink keeps the walks from being optimised away
+    for (const auto x : q) p ^= x;
+    sink = p;  // a volatile store keeps the walks from being optimised away
+    fmt::print("{:>10.1f} {:>16.1f} {:>22.1f} {:>8.1f}\n", mb, chain_ns, parallel_ns, chain_ns / parallel_ns);
     std::free(line);
   }
 }

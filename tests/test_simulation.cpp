@@ -171,7 +171,7 @@ TEST_CASE("simulation: calendar queue and binary heap give bit-identical traject
 
 TEST_CASE("simulation: the two queues agree bit for bit also in a clustering gas with crowded buckets") {
   // eps = 0.05 with the t_c model: clusters form, collision rates grow far above the bucket width's estimate,
-  // buckets crowd and the overflow list is redistributed often; the calendar must still return the exact minimum.
+  // buckets crowd and the overflow array is redistributed often; the calendar must still return the exact minimum.
   // To tau = 1e6: 127 collisions per particle, 1345 of 31650 made elastic by t_c (measured with the CLI).
   Params p;
   p.N = 500;

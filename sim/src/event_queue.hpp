@@ -4,10 +4,10 @@
 // depend on the queue's internal layout (needed for bit-identical restarts).
 //
 // Calendar mode: a Paul-type calendar queue (G. Paul, J. Comput. Phys. 221 (2007) 615): nb buckets of width dt
-// form a "year" window; events beyond it wait in an overflow list that is redistributed once per year. Each
-// bucket is an intrusive singly-linked list (O(1) insert, deletion by a walk over the bucket's few events); the
-// overflow is an array of particles with O(1) swap-removal, so the scans at year boundaries make independent
-// reads (prefetched ahead) instead of chasing links; the current bucket is scanned for its minimum (it holds a few events by the
+// form a "year" window; events beyond it wait in an overflow array that is redistributed once per year. Each
+// bucket is an intrusive singly-linked list (O(1) insert, deletion by a walk over the bucket's few events). The
+// overflow array has O(1) swap-removal, so the scans at year boundaries make independent reads (prefetched
+// ahead) instead of chasing links. The current bucket is scanned for its minimum (it holds a few events by the
 // choice of dt). Heap mode: an indexed binary heap, O(log N).
 #include <algorithm>
 #include <array>
@@ -132,8 +132,10 @@ class EventQueue {
     overflow_.push_back(i);
   }
   // The scans over overflow_ read the nodes of its entries in turn: each is fetched 16 entries ahead.
+  // A removal swaps the last entry into the vacated place, so the last entry's node is fetched as well.
   void prefetch_overflow(std::size_t p) const {
     if (p + 16 < overflow_.size()) __builtin_prefetch(&node_[overflow_[p + 16]]);
+    if (!overflow_.empty()) __builtin_prefetch(&node_[overflow_.back()]);
   }
   void remove_overflow_at(std::size_t p) {
     overflow_[p] = overflow_.back();
@@ -176,7 +178,7 @@ class EventQueue {
         remove_overflow_at(p);  // brings the last entry to p: p is examined again
         node_[i].where = in_bucket;
         ++in_window_;
-        push_front_bucket(i, &head_[static_cast<std::size_t>(k) & mask_]);
+        push_front_bucket(i, &head_[k & static_cast<std::int64_t>(mask_)]);
       } else {
         ++p;
       }
@@ -223,7 +225,9 @@ class EventQueue {
   big_vector<Node> node_;  // one 32-byte node per particle
   // calendar
   big_vector<std::int32_t> head_;
-  std::vector<std::int32_t> overflow_;  // events beyond the year's window; node.place is the index of each
+  // Events beyond the year's window; node.place is the index of each. A plain vector: it is read in order, and
+  // its size follows the event times rather than N.
+  std::vector<std::int32_t> overflow_;
   std::size_t nb_ = 1, mask_ = 0, in_window_ = 0;
   std::int64_t cur_ = 0;
   double t0_ = 0, inv_dt_ = 1;
