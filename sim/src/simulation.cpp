@@ -186,7 +186,8 @@ class Engine {
   }
 
   // ---------------------------------------------------------------- geometry helpers
-  int cell_index(const std::int16_t cc[3]) const { return (cc[2] * nc_ + cc[1]) * nc_ + cc[0]; }
+  int cell_index(int x, int y, int z) const { return (z * nc_ + y) * nc_ + x; }
+  int cell_index(const std::int16_t cc[3]) const { return cell_index(cc[0], cc[1], cc[2]); }
   int wrap(int c) const { return c < 0 ? c + nc_ : (c >= nc_ ? c - nc_ : c); }
   double min_image(double d) const { return d > halfL_ ? d - L_ : (d < -halfL_ ? d + L_ : d); }
 
@@ -328,11 +329,12 @@ class Engine {
   // Cell coordinate x has a neighbour on both sides without wrapping. With nc >= 4 an interior neighbourhood spans
   // less than L/2 in every dimension, so the direct separation is the nearest image.
   bool interior(int x) const { return static_cast<unsigned>(x - 1) < interior_span_; }
+  bool interior(const std::int16_t cc[3]) const { return interior(cc[0]) && interior(cc[1]) && interior(cc[2]); }
 
   // The list heads of the 9 rows of cells around i (interior cells only): a hint to the memory system.
   void prefetch_neighbourhood(std::int32_t i) const {
     const std::int16_t* cc = slot_[i].cc;
-    if (!(interior(cc[0]) && interior(cc[1]) && interior(cc[2]))) return;
+    if (!interior(cc)) return;
     const int c0 = cell_index(cc);
     for (int r = 0; r < 9; ++r) __builtin_prefetch(&head_[static_cast<std::size_t>(c0 + offset27_[3 * r])]);
   }
@@ -342,7 +344,7 @@ class Engine {
     const Probe a = probe(i);
     double best = inf;
     std::int32_t partner = -1;
-    if (interior(cc[0]) && interior(cc[1]) && interior(cc[2])) {
+    if (interior(cc)) {
       // No neighbour cell wraps (82% of cells at N = 3250, more for larger boxes): fixed offsets, no images, and
       // the 27 occupancy bits come from 9 reads of three.
       const int c0 = cell_index(cc);
@@ -394,7 +396,7 @@ class Engine {
         for (int o2 = -1; o2 <= 1; ++o2, ++m) {
           k[p] = wrap(s.cc[p] + o1);
           k[q] = wrap(s.cc[q] + o2);
-          cells[m] = (k[2] * nc_ + k[1]) * nc_ + k[0];
+          cells[m] = cell_index(k[0], k[1], k[2]);
           mask |= static_cast<std::uint32_t>(occupied(cells[m])) << m;
         }
       search(a, mask, 0, cells, true, false, best, partner);
@@ -635,14 +637,12 @@ class Engine {
       const std::int32_t i = queue_.top();
       if (i < 0 || !(queue_.key(i) <= t_stop)) return Simulation::Stop::time;
       at_sync_ = false;
-      {
-        // Start fetching the records of the events likely to come next while this one is processed.
-        for (const std::int32_t k : queue_.likely_next(i))
-          if (k >= 0) {
-            __builtin_prefetch(&slot_[k]);
-            __builtin_prefetch(&body_[k]);
-          }
-      }
+      // Start fetching the records of the events likely to come next while this one is processed.
+      for (const std::int32_t k : queue_.likely_next(i))
+        if (k >= 0) {
+          __builtin_prefetch(&slot_[k]);
+          __builtin_prefetch(&body_[k]);
+        }
       Slot& s = slot_[i];
       t_now_ = queue_.key(i);
       if (s.coll_t <= s.cross_t()) {
