@@ -43,6 +43,7 @@ function(roughcool_cli_test name code pattern)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${pattern} -- $<TARGET_FILE:roughcool> ${ARGN})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/numeric_limits.cmake)
 
 # roughcool cool / fig7: bad input is one line and exit code 2; good input writes the table.
 roughcool_cli_test(cool_default 0 "^tau,T,R,R_over_T" cool --points 3)

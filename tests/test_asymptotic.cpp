@@ -7,6 +7,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -375,5 +376,22 @@ TEST_CASE("The lead's cooling integrator (cool, Eq. 18) to tau = 1e100 ends wher
     const auto r = cool(m, 1.0, 0.0, tau, o);
     CHECK(ratio(r.points.back()) > 1e100);
     CHECK(r.points.back().R == Approx(r.points[50].R).epsilon(1e-8));
+  }
+}
+
+TEST_CASE("mu >= 1e154 (mu^2 overflows) gives the mu -> inf answer, Eq. (24) (regression: no bracket of max F)") {
+  // Eq. (23) differs from its mu = inf form by O(cot^2(gamma0) x^2) ~ 1/mu^2, far below rounding here.
+  for (double eps : {0.0, 0.5, 0.9, 1.0}) {
+    for (double mu : {1e154, 1e200, 1e300, std::numeric_limits<double>::max()}) {
+      const Material m{eps, mu, 0.5, -1.0, 0.4};
+      Material inf = m;
+      inf.mu = infinity;
+      INFO("eps = " << eps << " mu = " << mu);
+      const AsymptoticState st = asymptotic_state(m);
+      REQUIRE(st.zeros.size() == 1);
+      CHECK(st.phase == Phase::rough);
+      CHECK(st.zeros[0].k == Approx(closed_form_ratio_mu_inf(inf)).epsilon(1e-13));
+      CHECK(st.zeros[0].stability == Stability::stable);
+    }
   }
 }

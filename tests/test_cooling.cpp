@@ -3,11 +3,13 @@
 #include "roughcool/theory/cooling.hpp"
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <utility>
 #include <vector>
 
+#include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
 
@@ -250,4 +252,112 @@ TEST_CASE("cooling: sparse output times far apart do not overflow (regression: a
     CHECK(r.points.back().R == Approx(dense.points.back().R).epsilon(1e-6));
     CHECK(r.points.back().T == Approx(dense.points.back().T).epsilon(1e-6));
   }
+}
+
+namespace {
+
+// The conservative limit eps = 1, mu = inf, beta0 = 1 in closed form. There eta = q/(1+q) at every impact angle,
+// so Eq. (18) reduces to dT/dtau = -dR/dtau = c sqrt(T) (R - T), c = q/(1+q)^2: T + R = S is conserved, and
+// u = sqrt(T) obeys du/dtau = c (u_inf^2 - u^2), u_inf^2 = S/2 (equipartition). For u0 > u_inf:
+//   u(tau) = u_inf coth(c u_inf tau + acoth(u0/u_inf)),
+// and R = S - T = u_inf^2 (1 - 1/sinh^2(z)) with z the argument of coth.
+struct ConservativeExact {
+  double q, T0, R0;
+  double S() const { return T0 + R0; }
+  double u_inf() const { return std::sqrt(S() / 2); }
+  double z(double tau) const {
+    const double c = q / ((1 + q) * (1 + q)), r = std::sqrt(T0) / u_inf();
+    return c * u_inf() * tau + 0.5 * std::log((r + 1) / (r - 1));
+  }
+  double T(double tau) const { return u_inf() * u_inf() * (1 + 1 / std::pow(std::sinh(z(tau)), 2)); }
+  double R(double tau) const { return S() - T(tau); }
+};
+
+}  // namespace
+
+TEST_CASE("cooling: the conservative limit keeps T + R and relaxes to equipartition, in milliseconds at any tau") {
+  // Regression: the fixed point made the integration stiff - 13-16 s and a failure at tau_max >= 1e10 with every
+  // method, 8.7 s and an error of 3e-9 against rtol 1e-10 at 1e8.
+  const Material m{1.0, infinity, 1.0, -1.0, 0.4};
+  const ConservativeExact exact{0.4, 1.0, 0.0};
+  for (double tau_max : {1e8, 1e10, 1e100, 1e300}) {
+    for (OdeMethod method : {OdeMethod::gsl_rk8pd, OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_msbdf}) {
+      INFO(to_string(method) << " tau_max = " << tau_max);
+      const auto taus = log_spaced(0.1, tau_max, 61);
+      CoolingOptions o;
+      o.method = method;
+      o.rtol = 1e-10;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = cool(m, 1.0, 0.0, taus, o);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      double err = 0, drift = 0;
+      for (const auto& p : r.points) {
+        err = std::max({err, std::abs(p.T / exact.T(p.tau) - 1), std::abs(p.R / exact.R(p.tau) - 1)});
+        drift = std::max(drift, std::abs(p.T + p.R - exact.S()));
+      }
+      CHECK(err <= 1e-10);
+      CHECK(drift <= 1e-10);
+      CHECK(r.points.back().T == Approx(0.5).epsilon(1e-10));
+      CHECK(ms < 100);  // a few ms; the bound leaves room for a loaded machine
+    }
+  }
+}
+
+TEST_CASE("cooling: a fixed point reached early ends on Eq. (24) and Haff's law at tau = 1e140") {
+  // mu = inf: the ratio settles on Eq. (24), after which T follows Haff's law with the rate at that ratio; the
+  // curve from a dense run to 1e8 must continue into the closed-form tail without a seam.
+  const Material m{0.9, infinity, 0.5, -1.0, 0.4};
+  const double k24 = closed_form_ratio_mu_inf(m);
+  CoolingOptions o;
+  o.rtol = 1e-10;
+  const std::vector<double> taus{1e4, 1e8, 1e140};
+  const auto r = cool(m, 1.0, 0.0, taus, o);
+  CHECK(r.fixed_point_from_tau < 1e8);
+  for (const auto& p : r.points) CHECK(p.R / p.T == Approx(k24).epsilon(1e-10));
+  // Haff's law at the fixed point: T^{-1/2} grows by -a_T(k24/q) (tau2 - tau1)/2 exactly.
+  const double aT = hcs_reduced_rates(m, k24 / m.q).trans;
+  const double predicted = 1 / std::sqrt(r.points[1].T) - aT * (1e140 - 1e8) / 2;
+  CHECK(1 / std::sqrt(r.points[2].T) == Approx(predicted).epsilon(1e-10));
+}
+
+TEST_CASE("cooling: results a double cannot hold are refused naming the time, not written as 0 or inf") {
+  // Regressions: tau_max = 1e300 ended in "non-finite or negative temperature" (T ~ 1e-600 on Haff's law);
+  // T0 = 1e-300 printed R/T = 0 (R ~ 1e-447); mu = 1e-200 failed on "y0[1] = -inf" (spin production ~ mu^2).
+  const Material m{0.9, 0.5, 0.5, -1, 0.4};
+  const std::vector<double> late{1.0, 1e300};
+  CHECK_THROWS_WITH(cool(m, 1.0, 0.0, late, {}), Catch::Contains("T(tau = 1e+300)") && Catch::Contains("allowed"));
+  const std::vector<double> early{1e-3, 1.0};
+  CHECK_THROWS_WITH(cool(m, 1e-300, 0.0, early, {}), Catch::Contains("R(tau = 0.001)"));
+  CHECK_THROWS_WITH(cool({0.9, 1e-200, 0.5, -1, 0.4}, 1.0, 0.0, early, {}), Catch::Contains("R(tau"));
+  CHECK_THROWS_AS(cool({0.9, 0.5, 0.5, -1, 1e-200}, 1.0, 0.0, early, {}), InvalidParameter);
+  // Where the result is representable, tiny scales work: T0 = 1e-300 with R0 > 0 (hard spheres have no energy
+  // scale, so T/T0 and R/T0 at tau must equal those at T0 = 1 and sqrt(T0) tau).
+  const std::vector<double> t1{1e140, 1e150};
+  const std::vector<double> t_unit{1e-10, 1.0};
+  const auto tiny = cool(m, 1e-300, 0.3e-300, t1, {});
+  const auto unit = cool(m, 1.0, 0.3, t_unit, {});
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(tiny.points[i].T / 1e-300 == Approx(unit.points[i].T).epsilon(1e-9));
+    CHECK(tiny.points[i].R / 1e-300 == Approx(unit.points[i].R).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("cooling: a rotational reservoir up to R0 = 1e30 T0 is integrated, beyond it R0 is refused by name") {
+  // Regression: R0 = 1e50 failed inside gsl-rk8pd. T is heated in a burst; after it the curve forgets R0, so the
+  // late state of R0 = 1e30 matches that of R0 = 1e20 (two independent runs of the burst).
+  const Material m{0.9, 0.5, 0.5, -1, 0.4};
+  const std::vector<double> taus{1e3, 1e6};
+  for (OdeMethod method : {OdeMethod::gsl_rk8pd, OdeMethod::cvode_bdf}) {
+    INFO(to_string(method));
+    const auto a = cool(m, 1.0, 1e30, taus, opts(method, 1e-10));
+    const auto b = cool(m, 1.0, 1e20, taus, opts(method, 1e-10));
+    CHECK(a.points.back().T == Approx(b.points.back().T).epsilon(1e-8));
+    CHECK(a.points.back().R == Approx(b.points.back().R).epsilon(1e-8));
+  }
+  CHECK_THROWS_WITH(cool(m, 1.0, 1e50, taus, {}), Catch::Contains("R0 = 1e+50 is out of range: allowed [0, 1e30 T0]"));
+}
+
+TEST_CASE("cooling: log_spaced refuses more than 1e6 points by name (regression: --points 1e8 ran 31 s)") {
+  CHECK(log_spaced(1.0, 2.0, 1'000'000).size() == 1'000'000);
+  CHECK_THROWS_WITH(log_spaced(1.0, 2.0, 100'000'000), Catch::Contains("points = 100000000 is out of range"));
 }

@@ -152,3 +152,18 @@ TEST_CASE("hcs_montecarlo: bad input is rejected") {
   o.cohesion.kappa = -1.0;
   CHECK_THROWS_AS(hcs_rates_montecarlo(m, 1.0, 1.0, o), InvalidParameter);
 }
+
+TEST_CASE("hcs_montecarlo: R/T = 1e40 agrees with the closed form (regression: 0 +- 0), T = 1e300 is refused") {
+  // Spins 1e20 times the velocities: the spin change of a collision is O(1), which adding it to the spin rounds
+  // away; the energy changes come from the increments. Reference: the closed form, within 5 standard errors.
+  const Material m = make(0.9, 0.5, 0.5);
+  for (double R : {1e20, 1e40}) {
+    const auto mc = hcs_rates_montecarlo(m, 1.0, R, opts(200000, 3));
+    const auto cf = hcs_reduced_rates(m, R / m.q);
+    INFO("R = " << R << ": a_R = " << mc.reduced.rot << " +- " << mc.reduced_se.rot << " vs " << cf.rot);
+    CHECK(mc.reduced_se.rot > 0);
+    CHECK(std::abs(mc.reduced.rot - cf.rot) <= 5 * mc.reduced_se.rot);
+    CHECK(std::abs(mc.reduced.trans - cf.trans) <= 5 * mc.reduced_se.trans);
+  }
+  CHECK_THROWS_WITH(hcs_rates_montecarlo(m, 1e300, 0.0, opts(100, 1)), Catch::Contains("T = 1e+300 is out of range"));
+}

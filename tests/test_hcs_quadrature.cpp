@@ -118,3 +118,22 @@ TEST_CASE("hcs_quadrature: bad alpha and bad materials are rejected") {
   CHECK_THROWS_AS(hcs_reduced_rates_quadrature(make(1.5, 0.5, 0.5), 1.0), InvalidParameter);
   CHECK_THROWS_AS(hcs_reduced_rates_quadrature(make(0.9, 0.5, 0.5, 0.7), 1.0), InvalidParameter);
 }
+
+TEST_CASE("hcs_quadrature: alpha up to 2.5e300 (regression: the weight overflowed and GSL failed at R/T = 1e300)") {
+  // mu = inf against Huthmann & Zippelius 1997 (see above); finite mu against the closed form, relative to the
+  // largest term. W itself would peak at ~alpha^{3/2}; the moments are O(alpha) at most.
+  for (double alpha : {1e200, 1e250, 2.5e300}) {
+    INFO("alpha = " << alpha);
+    const Material rough = make(0.8, infinity, 0.5, -1.0, 0.4);
+    const double e = eta0(rough);
+    const auto r = hcs_reduced_rates_quadrature(rough, alpha);
+    CHECK(r.reduced.trans == Approx(-(1 - 0.64) / 4 + e * e * (1 + alpha) - e).epsilon(1e-13));
+    CHECK(r.reduced.rot == Approx(e * e * (1 + alpha) / 0.4 - e * alpha).epsilon(1e-13));
+    const Material m = make(0.9, 0.5, 0.5, -1.0, 0.4);
+    const auto qd = hcs_reduced_rates_quadrature(m, alpha);
+    const auto cf = hcs_reduced_rates(m, alpha);
+    CHECK(std::isfinite(qd.reduced.rot));
+    CHECK(qd.reduced.trans == Approx(cf.trans).epsilon(1e-12));
+    CHECK(qd.reduced.rot == Approx(cf.rot).epsilon(1e-12));
+  }
+}

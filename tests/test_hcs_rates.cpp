@@ -8,6 +8,7 @@
 
 #include "rates_test_support.hpp"
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "roughcool/theory/error.hpp"
@@ -240,4 +241,27 @@ TEST_CASE("hcs_rates: T down to 1e-300 and R = 0 through hcs_rates()") {
   CHECK_THROWS_AS(hcs_rates(m, 0.0, 1.0), InvalidParameter);
   CHECK_THROWS_AS(hcs_rates(m, 1.0, -1e-300), InvalidParameter);
   CHECK_THROWS_AS(hcs_rates(m, std::nan(""), 1.0), InvalidParameter);
+}
+
+TEST_CASE("hcs_rates: mu = 1e-200 keeps the spin loss of Eq. (21) (regression: cot^2(gamma0) overflowed to mu = 0)") {
+  // For mu -> 0 (gamma0 = pi - delta, delta ~ 1/|cot gamma0|), Eq. (21): a_R = -K q alpha / sqrt(1 + alpha),
+  // K = pi delta (1 + beta0) / (8 (1 + q)); the next order is O(delta) relative, i.e. nothing at delta ~ 1e-200.
+  for (double mu : {1e-100, 1e-200, 1e-300}) {
+    const Material m = make(0.9, mu, 0.5);
+    const double delta = std::atan2(1.0, abs_cot_gamma0(m));
+    const double K = std::numbers::pi * delta * (1 + m.beta0) / (8 * (1 + m.q));
+    for (double alpha : {0.1, 1.0, 1e6}) {
+      INFO("mu = " << mu << ", alpha = " << alpha);
+      const auto r = hcs_reduced_rates(m, alpha);
+      CHECK(r.rot == Approx(-K * m.q * alpha / std::sqrt(1 + alpha)).epsilon(1e-12));
+      CHECK(r.trans == Approx(-(1 - 0.81) / 4).epsilon(1e-12));
+    }
+  }
+}
+
+TEST_CASE("hcs_rates: T and R above 1e200 are refused by name (regression: T = 1e300 wrote -inf)") {
+  const Material m = make(0.9, 0.5, 0.5);
+  CHECK(std::isfinite(hcs_rates(m, 1e200, 1e200).dT_dtau));
+  CHECK_THROWS_WITH(hcs_rates(m, 1e300, 0.0), Catch::Contains("T = 1e+300 is out of range: allowed (0, 1e200]"));
+  CHECK_THROWS_WITH(hcs_rates(m, 1.0, 1e300), Catch::Contains("R = 1e+300 is out of range: allowed [0, 1e200]"));
 }

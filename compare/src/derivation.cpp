@@ -79,7 +79,9 @@ std::vector<DerivationStep> derivation_walkthrough(const Material& m, const Deri
   // 4: continuity of beta at gamma0, Eq. (6)
   {
     const double cot0 = abs_cot_gamma0(m);
-    if (cot0 > 0 && std::isfinite(cot0)) {
+    // gamma0 - pi/2 = arctan|cot gamma0| and pi - gamma0 must both be resolvable around gamma0 (mu -> inf puts
+    // gamma0 within rounding of pi/2, mu -> 0 within rounding of pi).
+    if (std::min(std::atan(cot0), std::atan2(1.0, cot0)) > 1e-6) {
       const double gamma0 = std::numbers::pi / 2 + std::atan(cot0);
       const double d = 1e-9;
       const double jump = std::abs(rule.beta_at_angle(gamma0 - d) - rule.beta_at_angle(gamma0 + d));
@@ -112,7 +114,8 @@ std::vector<DerivationStep> derivation_walkthrough(const Material& m, const Deri
     out.push_back(step("(39), (40)", "the angular integral has the closed form of hcs_rates.hpp (both rates)",
                        "quadrature", "closed form", qd.reduced.trans, closed.trans, dq, 1e-12,
                        "quadrature error estimate ~1e-14; relative to the largest term (cancellation is intrinsic)"));
-    if (std::isfinite(abs_cot_gamma0(m)) && abs_cot_gamma0(m) > 0) {
+    // The printed form cancels as gamma0 -> pi/2 or pi (to ~1e-8 at mu = 1e8): compared where it keeps its digits.
+    if (abs_cot_gamma0(m) >= 1e-3 && abs_cot_gamma0(m) <= 1e3) {
       const auto printed = detail::printed_eq18(m, alpha);
       const double dp = std::max(z_score(printed.trans, closed.trans, scaleT), z_score(printed.rot, closed.rot, scaleR));
       out.push_back(step("(18)", "Eq. (18) as printed equals the closed form (away from mu -> 0 and mu -> inf)",
@@ -190,11 +193,15 @@ std::vector<DerivationStep> derivation_walkthrough(const Material& m, const Deri
   // 13-15: limits and phase boundaries
   if (std::isfinite(abs_cot_gamma0(m)) && abs_cot_gamma0(m) > 0) {
     const AsymptoticFunction f(m);
+    const double c = abs_cot_gamma0(m);
     const double L26 = (1 + m.eps) * (1 + m.eps) * m.mu * m.mu / 2 - (1 - m.eps * m.eps) / 2;
-    const double x = 1e9;
-    out.push_back(step("(26)", "lim f(x) as x -> inf is (1+eps)^2 mu^2/2 - (1-eps^2)/2", "f(1e9) from Eq. (23)",
-                       "Eq. (26)", f.f(x), L26, std::abs(f.f(x) - L26), 1e-8,
-                       "f - L ~ a1/x with a1 = eta0 (1-q)/q pi/(2c): below 1e-8 at x = 1e9 for moderate c"));
+    // x with y = c x >= 1e8, where f - L ~ a1/x = e Q pi/(2y) is below 1e-8 (relative to L once L > 1: rounding).
+    const double x = 1e9 * std::max(1.0, 0.1 / c);
+    if (std::isfinite(L26) && std::isfinite(x))
+      out.push_back(step("(26)", "lim f(x) as x -> inf is (1+eps)^2 mu^2/2 - (1-eps^2)/2",
+                         c >= 0.1 ? "f(1e9) from Eq. (23)" : "f(1e8/c) from Eq. (23), c = |cot gamma0|",
+                         "Eq. (26)", f.f(x), L26, std::abs(f.f(x) - L26) / std::max(1.0, std::abs(L26)), 1e-8,
+                         "f - L ~ a1/x with a1 = eta0 (1-q)/q pi/(2c): below 1e-8 at x = 1e9 for moderate c"));
     Material at2 = m;
     at2.mu = mu2(m.eps);
     const double L2 = AsymptoticFunction(at2).limit_large_x();

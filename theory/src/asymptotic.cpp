@@ -57,7 +57,9 @@ AsymptoticFunction::AsymptoticFunction(const Material& m) : m_(m) {
   q_ = m.q;
   Q_ = (1.0 - q_) / q_;
   E_ = 0.5 * (1.0 - m.eps) * (1.0 + m.eps);
-  if (std::isinf(m.mu)) {
+  if (std::isinf(m.mu) || !std::isfinite((1.0 + m.eps) * m.mu * m.mu)) {
+    // mu = inf, or mu so large (>= ~1e154) that mu^2 overflows: L = +inf, and the zero of f sits where
+    // c^2 x^2 <= 1e-290 is far below rounding, i.e. at the mu = inf zero (the mu -> inf answer).
     L_ = infinity;
   } else {
     // Eq. (26): L = (1+eps)/2 [(1+eps) mu^2 - (1-eps)]. Near mu2 the bracket cancels, so it is formed in

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
+
+#include <fmt/format.h>
 
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
@@ -29,7 +33,8 @@ double haff_temperature(double eps, double T0, double tau) {
 std::vector<double> log_spaced(double tau_min, double tau_max, int n) {
   if (!(tau_min > 0.0) || !std::isfinite(tau_min)) throw InvalidParameter("tau_min", "(0, tau_max)", tau_min);
   if (!(tau_max > tau_min) || !std::isfinite(tau_max)) throw InvalidParameter("tau_max", "(tau_min, inf)", tau_max);
-  if (n < 2) throw InvalidParameter("points", "an integer >= 2", n);
+  if (n < 2 || static_cast<std::size_t>(n) > max_output_times)
+    throw InvalidParameter("points", "an integer in [2, 1000000]", n);
   std::vector<double> t(n);
   const double a = std::log(tau_min), b = std::log(tau_max);
   for (int i = 0; i < n; ++i) t[i] = std::exp(a + (b - a) * i / (n - 1));
@@ -103,12 +108,27 @@ void check_inputs(const Material& m, double T0, double R0, std::span<const doubl
   validate(m);
   if (!(T0 > 0.0) || !std::isfinite(T0)) throw InvalidParameter("T0", "(0, inf)", T0);
   if (!(R0 >= 0.0) || !std::isfinite(R0)) throw InvalidParameter("R0", "[0, inf)", R0);
+  // R0 >> T0 heats T in a burst (T^{3/2} growth) shorter than the resolution of s = ln tau beyond this ratio.
+  if (!(R0 <= max_initial_ratio * T0)) throw InvalidParameter("R0", "[0, 1e30 T0]", R0);
+  if (tau_out.size() > max_output_times)
+    throw InvalidParameter("tau.size()", "[0, 1000000] output times", static_cast<double>(tau_out.size()));
   if (!(o.rtol > 0.0 && o.rtol < 1.0)) throw InvalidParameter("rtol", "(0, 1)", o.rtol);
   if (!(o.atol >= 0.0 && o.atol < 1.0)) throw InvalidParameter("atol", "[0, 1) (0 = derived from rtol)", o.atol);
   for (std::size_t i = 0; i < tau_out.size(); ++i) {
     if (!(tau_out[i] >= 0.0) || !std::isfinite(tau_out[i])) throw InvalidParameter("tau", "finite values >= 0", tau_out[i]);
     if (i > 0 && !(tau_out[i] > tau_out[i - 1])) throw InvalidParameter("tau", "strictly increasing values", tau_out[i]);
   }
+}
+
+// T and R are computed as logarithms; a value a double cannot hold (T ~ 1e-600 at tau = 1e300 on Haff's law, or R
+// below 1e-308 because T0 or mu is tiny) is refused rather than written as 0 or inf, naming the time.
+void require_representable(const char* name, double tau, double log_value) {
+  constexpr double lo = -708.0, hi = 709.0;  // e^lo and e^hi: normal doubles with margin
+  if (!(log_value >= lo && log_value <= hi))
+    throw InvalidParameter(fmt::format("{}(tau = {})", name, tau),
+                           "[1e-307, 1e307]: times and initial temperatures whose result a double can hold",
+                           std::isfinite(log_value) ? fmt::format("exp({:.6g})", log_value)
+                           : log_value < 0 ? std::string("0 (below 1e-307)") : std::string("inf"));
 }
 
 CoolingResult cool_smooth(const Material& m, double T0, double R0, std::span<const double> tau_out) {
@@ -147,6 +167,63 @@ CoolingResult cool_small_mu(const Material& m, double T0, double R0, std::span<c
   });
   return r;
 }
+
+// Conservative materials lose no energy in any collision: eps = 1 and beta = 1 at every impact angle (constant
+// beta0 = 1, or a floor beta_min = 1). Their fixed point cools at exactly zero rate, which rounding of a_T would miss.
+bool conserves_energy(const Material& m) {
+  return m.eps == 1.0 && m.beta0 == 1.0 && (std::isinf(m.mu) || m.beta_min == 1.0);
+}
+
+// The state after the fixed point of the ratio is reached: Y = ln(R/T) stays at Y*, and with a* = a_T(alpha*)
+// d(T^{-1/2})/dtau = -a*/2, so T(tau) = T_h / (1 - a* sqrt(T_h) (tau - tau_h)/2)^2 exactly (Haff's law).
+struct FixedPointHandover {
+  double tau = 0, X = 0, Y = 0, a_T = 0;
+  double X_at(double t) const { return X - 2.0 * std::log1p(-a_T * std::exp(0.5 * X) * (t - tau) / 2.0); }
+};
+
+// Decides when the ratio has reached a stable fixed point to within the tolerance. In the collision clock
+// sigma (d sigma = sqrt(T) d tau) the ratio obeys the autonomous dY/dsigma = G(Y) = a_R/k - a_T, k = e^Y, and
+// dX/dsigma = a_T. Near a zero Y* of G with lambda = -G'(Y*) > 0, the offset d = Y - Y* decays like e^{-lambda sigma}
+// monotonically, and all it still adds to X is a_T'(Y*) d / lambda. Both below 1 % of rtol: hand over. Without
+// this, the relaxation rate lambda sqrt(T) tau in s = ln tau grows without bound where T barely cools (eps -> 1),
+// which made the conservative limit stiff (13-16 s and a failure at tau = 1e10).
+class FixedPointDetector {
+ public:
+  FixedPointDetector(const ReducedRateFunction& rates, const Material& m, double rtol)
+      : rates_(rates), q_(m.q), tol_(0.01 * rtol), conservative_(conserves_energy(m)) {}
+
+  std::optional<FixedPointHandover> check(double tau, double X, double Y) const {
+    constexpr double h = 1e-5;
+    double g0, a0, gp, ap, gm, am;
+    if (!eval(Y, g0, a0) || !eval(Y + h, gp, ap) || !eval(Y - h, gm, am)) return std::nullopt;
+    const double lambda = -(gp - gm) / (2.0 * h);
+    if (!(lambda > 0.0)) return std::nullopt;
+    const double d = g0 / lambda;  // Newton: Y* = Y + G(Y)/lambda
+    const double dX = (ap - am) / (2.0 * h) * d / lambda;
+    if (!(std::abs(d) <= tol_ && std::abs(dX) <= tol_)) return std::nullopt;
+    FixedPointHandover f;
+    f.tau = tau;
+    f.X = X;
+    f.Y = Y + d;
+    double g, a;
+    if (!eval(f.Y, g, a)) return std::nullopt;
+    f.a_T = conservative_ ? 0.0 : a;
+    return f;
+  }
+
+ private:
+  bool eval(double Y, double& G, double& a_T) const {
+    const double k = std::exp(Y);
+    if (!(k > 0.0) || !std::isfinite(k / q_)) return false;
+    const auto a = rates_(k / q_);
+    G = a.rot / k - a.trans;
+    a_T = a.trans;
+    return std::isfinite(G);
+  }
+  const ReducedRateFunction& rates_;
+  double q_, tol_;
+  bool conservative_;
+};
 
 // The full model. Independent variable s = ln(sqrt(T0) tau), state X = ln T, Y = ln(R/T), started at
 // tau_s = 1e-7/sqrt(T0) from a second-order Taylor series (remainder O((sqrt(T0) tau_s)^3) ~ 1e-21, relative).
@@ -209,6 +286,8 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
     Y = std::log(k0 + k1 * tau + 0.5 * k2 * tau * tau);
   };
   auto emit = [&](double tau, double X, double Y) {
+    require_representable("T", tau, X);
+    if (!no_rotation) require_representable("R", tau, X + Y);
     r.points.push_back({tau, std::exp(X), no_rotation ? 0.0 : std::exp(X + Y)});
   };
 
@@ -234,14 +313,49 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
     dy[0] = dtau_ds * dX;
     if (!no_rotation) dy[1] = dtau_ds * dY;
   };
-  std::vector<double> s_out;
-  for (std::size_t i = first; i < tau_out.size(); ++i) s_out.push_back(std::log(sigma * tau_out[i]));
+  // The integration grid: the outputs, plus check points at most one unit of s (a factor e in tau) apart, where the
+  // solution may be handed over to the fixed-point solution (see below) even when the outputs are far apart.
+  std::vector<double> s_grid, tau_grid;
+  std::vector<bool> is_output;
+  double s_prev = std::log(sigma * tau_s);
+  for (std::size_t i = first; i < tau_out.size(); ++i) {
+    const double s_i = std::log(sigma * tau_out[i]);
+    const double gap = std::floor(s_i - s_prev);
+    for (double k = 1; k < gap && !no_rotation; ++k) {
+      s_grid.push_back(s_prev + k);
+      tau_grid.push_back(std::exp(s_prev + k) / sigma);
+      is_output.push_back(false);
+    }
+    s_grid.push_back(s_i);
+    tau_grid.push_back(tau_out[i]);
+    is_output.push_back(true);
+    s_prev = s_i;
+  }
   double X0, Y0;
   start(tau_s, X0, Y0);
+  if (!no_rotation) require_representable("R", tau_s, X0 + Y0);
   const std::array<double, 2> y0{X0, Y0};
+  std::size_t j = 0;  // grid index of the next observation
   std::size_t i = first;
-  r.stats = integrate(p, std::log(sigma * tau_s), std::span<const double>(y0.data(), p.dim), s_out, ode,
-                      [&](double, std::span<const double> y) { emit(tau_out[i++], y[0], no_rotation ? 0.0 : y[1]); });
+  std::optional<FixedPointHandover> handover;
+  const FixedPointDetector detector(rates, m, o.rtol);
+  r.stats = integrate_until(
+      p, std::log(sigma * tau_s), std::span<const double>(y0.data(), p.dim), s_grid, ode,
+      [&](double, std::span<const double> y) {
+        if (is_output[j]) emit(tau_out[i++], y[0], no_rotation ? 0.0 : y[1]);
+      },
+      [&](double, std::span<const double> y) {
+        const double tau_j = tau_grid[j++];
+        if (no_rotation || i == tau_out.size()) return false;
+        handover = detector.check(tau_j, y[0], y[1]);
+        return handover.has_value();
+      });
+  // The rest follows the fixed-point solution in closed form: no step is spent where nothing changes but ln T.
+  for (; handover && i < tau_out.size(); ++i) {
+    const double tau = tau_out[i];
+    emit(tau, handover->X_at(tau), handover->Y);
+  }
+  r.fixed_point_from_tau = handover ? handover->tau : infinity;
   return r;
 }
 

@@ -38,8 +38,7 @@ struct Accumulator {
 
 MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, const MonteCarloOptions& opt) {
   validate(m);
-  if (!(T > 0.0) || std::isinf(T)) throw InvalidParameter("T", "(0, inf)", T);
-  if (!(R >= 0.0) || std::isinf(R)) throw InvalidParameter("R", "[0, inf)", R);
+  validate_state(T, R);
   if (opt.samples < 2) throw InvalidParameter("samples", "at least 2", static_cast<double>(opt.samples));
   const CollisionRule rule(m, opt.cohesion);  // validates kappa
   const double a = 1.0, inertia = m.q * a * a / 4.0;
@@ -70,13 +69,14 @@ MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, cons
       n = -n;
       gn = -gn;
     }
-    const double etr0 = 0.5 * (p.v1.squaredNorm() + p.v2.squaredNorm());
-    const double erot0 = 0.5 * inertia * (p.w1.squaredNorm() + p.w2.squaredNorm());
-    rule.apply(p, n, a);
-    const double etr1 = 0.5 * (p.v1.squaredNorm() + p.v2.squaredNorm());
-    const double erot1 = 0.5 * inertia * (p.w1.squaredNorm() + p.w2.squaredNorm());
-    acc_tr.add(-gn * (etr1 - etr0));
-    acc_rot.add(-gn * (erot1 - erot0));
+    // Energy changes from the increments (v1 += dv, v2 -= dv, w1 = w2 += dw): dE_tr = dv . v12 + |dv|^2,
+    // dE_rot = I (dw . (w1 + w2) + |dw|^2). Differences of the energies before and after would lose them when one
+    // kind of motion dominates (R/T = 1e40 gave 0 +- 0).
+    const CollisionRule::Impulse im = rule.impulse(p, n, a);
+    const double de_tr = im.dv.dot(p.v1 - p.v2) + im.dv.squaredNorm();
+    const double de_rot = inertia * (im.dw.dot(p.w1 + p.w2) + im.dw.squaredNorm());
+    acc_tr.add(-gn * de_tr);
+    acc_rot.add(-gn * de_rot);
   }
   // dT/dtau = (sqrt(pi)/4) E[max(0,-g_n) dE_tr] = (sqrt(pi)/8) E[|g_n| dE_tr]: derivation in docs/rates.md.
   const double c = std::sqrt(std::numbers::pi) / 8.0;

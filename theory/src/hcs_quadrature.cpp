@@ -37,11 +37,11 @@ struct Moments {
 struct Integrand {
   const CollisionRule& rule;
   double alpha;
-  // W = 2 (1+alpha)^2 sn cs / (1 + alpha sn^2)^3, written so that nothing overflows for large alpha.
-  double weight(double sn, double cs) const {
+  // W / (1+alpha) = 2 (1+alpha) sn cs / (1 + alpha sn^2)^3. W itself peaks at ~alpha^{3/2} near sn ~ alpha^{-1/2}
+  // and overflows for alpha > 1e200; the scaled weight peaks at ~alpha^{1/2}, and (1+alpha) sn^2 is O(1) there.
+  double scaled_weight(double sn, double cs) const {
     const double d = 1.0 + alpha * sn * sn;
-    const double r = (1.0 + alpha) / d;
-    return 2.0 * sn * cs * r * r / d;
+    return 2.0 * sn * cs * ((1.0 + alpha) / d) / (d * d);
   }
   // eta(gamma) from the one collision rule (Eq. (7) with the beta_min floor). CollisionRule::eta is the rule's
   // own clamp in eta; going through beta_at_angle and eta_of_beta would give the same value but round 1 + beta
@@ -137,18 +137,19 @@ Moments integrate(const Material& m, double alpha, const QuadratureOptions& opt,
       auto f_n = [&](double x) {
         double sn, cs;
         angle(x, sn, cs);
-        return in.weight(sn, cs) * sn * sn;
+        const double sn_scaled = sn * std::sqrt(1.0 + alpha);
+        return in.scaled_weight(sn, cs) * sn_scaled * sn_scaled;
       };
       auto f_1 = [&](double x) {
         double sn, cs;
         angle(x, sn, cs);
-        return in.weight(sn, cs) * cs * cs * in.eta(sn, cs);
+        return in.scaled_weight(sn, cs) * cs * cs * in.eta(sn, cs);
       };
       auto f_2 = [&](double x) {
         double sn, cs;
         angle(x, sn, cs);
         const double e = in.eta(sn, cs);
-        return in.weight(sn, cs) * cs * cs * e * e;
+        return in.scaled_weight(sn, cs) * cs * cs * e * e;
       };
       double e0 = 0, e1 = 0, e2 = 0;
       mo.N += qag(f_n, s.lo, s.hi, opt.rel_tol, e0);
@@ -159,6 +160,11 @@ Moments integrate(const Material& m, double alpha, const QuadratureOptions& opt,
       err[2] += e2;
     }
   }
+  // M1 and M2 were integrated with W / (1+alpha); N with W / (1+alpha) times (1+alpha) sn^2.
+  mo.M1 *= 1.0 + alpha;
+  mo.M2 *= 1.0 + alpha;
+  err[1] *= 1.0 + alpha;
+  err[2] *= 1.0 + alpha;
   // All three integrands are >= 0, so the error estimates relative to the moments are true relative errors.
   const double r0 = err[0] / mo.N;
   const double r1 = mo.M1 > 0 ? err[1] / mo.M1 : 0.0;

@@ -57,6 +57,19 @@ Edge edge_from_inv_w2(double inv_w2) {
   return e;
 }
 
+// The edge at |cot| sqrt(1+alpha) = 1/w. cot^2 (1+alpha) overflows for mu -> 0 (|cot gamma0| ~ 1/mu up to 1e300):
+// then u = 0 and s = 1 to all digits, and w J = (z - sin z)/(16/w) is formed from 1/w itself, not from its square.
+Edge edge_at(double cot, double cot_sq, double one_a) {
+  const double inv_w2 = cot_sq * one_a;
+  if (std::isfinite(inv_w2) || std::isinf(cot)) return edge_from_inv_w2(inv_w2);
+  const double inv_w = cot * std::sqrt(one_a);
+  Edge e;
+  e.u = 0.0;
+  e.s = 1.0;
+  e.wJ = std::isinf(inv_w) ? 0.0 : detail::z_minus_sin_z(4.0 * std::atan(inv_w)) / (16.0 * inv_w);
+  return e;
+}
+
 void check_alpha(double alpha) {
   if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
 }
@@ -66,10 +79,10 @@ void check_alpha(double alpha) {
 ReducedRateFunction::ReducedRateFunction(const Material& m)
     : m_(m), e0_(eta0(m)), emin_(eta_min(m)), normal_(-0.25 * (1.0 - m.eps * m.eps)) {
   validate(m);
-  const double cot0 = abs_cot_gamma0(m);
-  cot0_sq_ = cot0 * cot0;
-  const double cot_min = std::isinf(m.mu) ? 0.0 : 2.0 * emin_ / ((1.0 + m.eps) * m.mu);
-  cotmin_sq_ = cot_min * cot_min;
+  cot0_ = abs_cot_gamma0(m);
+  cot0_sq_ = cot0_ * cot0_;
+  cotmin_ = std::isinf(m.mu) ? 0.0 : 2.0 * emin_ / ((1.0 + m.eps) * m.mu);
+  cotmin_sq_ = cotmin_ * cotmin_;
 }
 
 ReducedRateTerms ReducedRateFunction::terms(double alpha) const {
@@ -77,11 +90,11 @@ ReducedRateTerms ReducedRateFunction::terms(double alpha) const {
   const double one_a = 1.0 + alpha;
   // eta(u) = clamp(c cot(phi), eta_min, eta0), c = (1+eps) mu / (2 sqrt(1+alpha)): sticking for u < u0,
   // sliding between, floor for u > u1. 1/w0^2 = (eta0/c)^2 = cot^2(gamma0) (1+alpha).
-  const Edge stick = edge_from_inv_w2(cot0_sq_ * one_a);
+  const Edge stick = edge_at(cot0_, cot0_sq_, one_a);
   Edge floor;  // default: no floor (u1 = 1, s1 = 0)
   floor.u = 1.0;
   floor.s = 0.0;
-  if (emin_ > 0.0) floor = edge_from_inv_w2(cotmin_sq_ * one_a);
+  if (emin_ > 0.0) floor = edge_at(cotmin_, cotmin_sq_, one_a);
   // A = eta0 (u0^2/2 + w0 J0) + eta_min ((1 - u1^2)/2 - w1 J1)
   // B = (eta0^2 u0 + eta_min^2 s1) / 2
   const double A = e0_ * (0.5 * stick.u * stick.u + stick.wJ) +
@@ -107,11 +120,17 @@ ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha) { retur
 
 ReducedRates hcs_reduced_rates(const Material& m, double alpha) { return ReducedRateFunction(m)(alpha); }
 
-HcsRates hcs_rates(const Material& m, double T, double R) {
-  if (!(T > 0.0) || std::isinf(T)) throw InvalidParameter("T", "(0, inf)", T);
-  if (!(R >= 0.0) || std::isinf(R)) throw InvalidParameter("R", "[0, inf)", R);
+void validate_state(double T, double R) {
+  if (!(T > 0.0 && T <= max_state_temperature))
+    throw InvalidParameter("T", "(0, 1e200] (T^{3/2} must be a finite double)", T);
+  if (!(R >= 0.0 && R <= max_state_temperature))
+    throw InvalidParameter("R", "[0, 1e200] (T^{3/2} R/T must be a finite double)", R);
+}
+
+HcsRates rates_at_state(const ReducedRates& reduced, double T, double R) {
+  validate_state(T, R);
   HcsRates r;
-  r.reduced = hcs_reduced_rates(m, R / (m.q * T));
+  r.reduced = reduced;
   const double sqrtT = std::sqrt(T);
   r.dT_dtau = T * sqrtT * r.reduced.trans;
   r.dR_dtau = T * sqrtT * r.reduced.rot;
@@ -120,6 +139,11 @@ HcsRates hcs_rates(const Material& m, double T, double R) {
   r.dlnR_dtau = R > 0.0 ? sqrtT * r.reduced.rot / (R / T)
                         : (r.reduced.rot > 0 ? infinity : (r.reduced.rot < 0 ? -infinity : 0.0));
   return r;
+}
+
+HcsRates hcs_rates(const Material& m, double T, double R) {
+  validate_state(T, R);
+  return rates_at_state(hcs_reduced_rates(m, R / (m.q * T)), T, R);
 }
 
 namespace detail {

@@ -152,14 +152,13 @@ struct CallContext {
 thread_local bool caching_enabled = true;
 thread_local bool cvode_tstop_at_outputs = false;
 
+// An observer that may end the call early: returns true to stop after this output.
+using Emit = std::function<bool(double t, std::span<const double> y)>;
+
 // Emits y0 if the first output time is t0 itself (no solver can "step" a zero distance); returns the first index
-// still to be integrated to.
-std::size_t emit_initial(double t0, std::span<const double> y0, std::span<const double> t_out,
-                         const OdeObserver& observer) {
-  if (t_out[0] == t0) {
-    if (observer) observer(t_out[0], y0);
-    return 1;
-  }
+// still to be integrated to (t_out.size() when the observer stopped the call there).
+std::size_t emit_initial(double t0, std::span<const double> y0, std::span<const double> t_out, const Emit& emit) {
+  if (t_out[0] == t0) return emit(t_out[0], y0) ? t_out.size() : 1;
   return 0;
 }
 
@@ -168,7 +167,7 @@ std::size_t emit_initial(double t0, std::span<const double> y0, std::span<const 
 // Each output interval [a, b] is divided into n = ceil((b - a) / h) equal steps, so every output time is landed on
 // exactly and the step never exceeds fixed_step (a short last step would waste a full rhs evaluation set).
 OdeStats integrate_rk4(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
-                       const OdeOptions& o, const OdeObserver& observer) {
+                       const OdeOptions& o, const Emit& emit) {
   const std::size_t n = p.dim;
   std::vector<double> work(6 * n);
   double* y = work.data();
@@ -192,7 +191,7 @@ OdeStats integrate_rk4(const OdeProblem& p, double t0, std::span<const double> y
   };
 
   double t = t0;
-  for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
+  for (std::size_t i = emit_initial(t0, y0, t_out, emit); i < t_out.size(); ++i) {
     const double a = t, b = t_out[i];
     // The 1e-12 slack keeps an interval that is an exact multiple of h (up to rounding) at that multiple.
     const double ratio = (b - a) / o.fixed_step;
@@ -219,7 +218,7 @@ OdeStats integrate_rk4(const OdeProblem& p, double t0, std::span<const double> y
                                         tk + h, st.steps, h));
     }
     t = b;
-    if (observer) observer(b, std::span<const double>(y, n));
+    if (emit(b, std::span<const double>(y, n))) break;
   }
   st.rhs_evals = ctx.rhs_evals;
   return st;
@@ -353,7 +352,7 @@ struct WorkspaceCache {
 thread_local WorkspaceCache<CvodeWorkspace> cvode_cache;
 
 OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
-                         const OdeOptions& o, const OdeObserver& observer) {
+                         const OdeOptions& o, const Emit& emit) {
   std::unique_ptr<CvodeWorkspace> uncached;
   CvodeWorkspace& ws = cvode_cache.get(o.method, p.dim, uncached);
   CallContext call;
@@ -379,7 +378,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
     throw SolverFailure(fmt::format("{}: {} at t = {:.10g}: {}{}", to_string(o.method), cvode_flag_name(flag),
                                     t_reached, ws.last_message, call.nonfinite_note()));
   };
-  for (std::size_t i = emit_initial(t0, y0, t_out, observer); i < t_out.size(); ++i) {
+  for (std::size_t i = emit_initial(t0, y0, t_out, emit); i < t_out.size(); ++i) {
     // CVODE's max_steps counts per CVode() call; ours is the budget of the whole integration. With the budget
     // spent, an output CVODE has already stepped past can still be interpolated; anything else fails.
     if (steps_done >= o.max_steps) {
@@ -403,7 +402,7 @@ OdeStats integrate_cvode(const OdeProblem& p, double t0, std::span<const double>
     if (!all_finite(y, n))
       throw SolverFailure(fmt::format("{}: the solution became NaN/inf at t = {:.10g}{}", to_string(o.method),
                                       t_out[i], call.nonfinite_note()));
-    if (observer) observer(t_out[i], std::span<const double>(y, n));
+    if (emit(t_out[i], std::span<const double>(y, n))) break;
   }
 
   OdeStats st;
@@ -535,7 +534,7 @@ double starting_step(const double* y0, const double* f0, std::size_t n, const Od
 }
 
 OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
-                       const OdeOptions& o, const OdeObserver& observer) {
+                       const OdeOptions& o, const Emit& emit) {
   GslHandlerScope scope;
   std::unique_ptr<GslWorkspace> uncached;
   GslWorkspace& ws = gsl_cache.get(o.method, p.dim, uncached);
@@ -554,7 +553,7 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
                                     gsl_last_message.empty() ? "" : ": ", gsl_last_message, call.nonfinite_note()));
   };
 
-  const std::size_t first = emit_initial(t0, y0, t_out, observer);
+  const std::size_t first = emit_initial(t0, y0, t_out, emit);
   if (first < t_out.size()) {
     double h0 = o.initial_step;
     if (h0 == 0) {
@@ -587,7 +586,7 @@ OdeStats integrate_gsl(const OdeProblem& p, double t0, std::span<const double> y
     }
     if (!all_finite(y, n))
       fail("the solution became NaN/inf", t);
-    if (observer) observer(t_out[i], std::span<const double>(y, n));
+    if (emit(t_out[i], std::span<const double>(y, n))) break;
   }
   OdeStats st;
   st.steps = accepted;
@@ -637,17 +636,26 @@ std::vector<double> gsl_rk8pd_fixed_steps(const OdeProblem& p, double t0, std::s
 
 }  // namespace detail
 
-OdeStats integrate(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
-                   const OdeOptions& o, const OdeObserver& observer) {
+OdeStats integrate_until(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
+                         const OdeOptions& o, const OdeObserver& observer, const OdeStopCondition& stop) {
   detail::validate_call(p, t0, y0, t_out, o);
+  const detail::Emit emit = [&](double t, std::span<const double> y) {
+    if (observer) observer(t, y);
+    return stop && stop(t, y);
+  };
   switch (o.method) {
     case OdeMethod::cvode_bdf:
-    case OdeMethod::cvode_adams: return detail::integrate_cvode(p, t0, y0, t_out, o, observer);
+    case OdeMethod::cvode_adams: return detail::integrate_cvode(p, t0, y0, t_out, o, emit);
     case OdeMethod::gsl_rk8pd:
-    case OdeMethod::gsl_msbdf: return detail::integrate_gsl(p, t0, y0, t_out, o, observer);
-    case OdeMethod::rk4: return detail::integrate_rk4(p, t0, y0, t_out, o, observer);
+    case OdeMethod::gsl_msbdf: return detail::integrate_gsl(p, t0, y0, t_out, o, emit);
+    case OdeMethod::rk4: return detail::integrate_rk4(p, t0, y0, t_out, o, emit);
   }
   throw InvalidParameter("method", "one of all_ode_methods", static_cast<double>(static_cast<int>(o.method)));
+}
+
+OdeStats integrate(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
+                   const OdeOptions& o, const OdeObserver& observer) {
+  return integrate_until(p, t0, y0, t_out, o, observer, {});
 }
 
 }  // namespace roughcool

@@ -60,28 +60,41 @@ class CollisionRule {
   /// beta(gamma) of Eq. (7) with the floor, for an impact angle gamma in [pi/2, pi] (no cohesion).
   double beta_at_angle(double gamma) const noexcept;
 
-  /// Applies the collision to p with unit normal n pointing from sphere 2 to sphere 1, diameter a.
-  /// Callers collide only approaching pairs (n . g < 0).
-  CollisionOutcome apply(PairState& p, const Vec3& n, double a = 1.0) const noexcept {
+  /// What a collision does to p, without applying it: v1 += dv, v2 -= dv, w1 += dw, w2 += dw. The increments
+  /// themselves keep their digits where adding them to much larger velocities would round them away (a spin
+  /// 1e20 times the velocities), which is what energy bookkeeping needs.
+  struct Impulse {
+    Vec3 dv, dw;
+    CollisionOutcome outcome;
+  };
+  Impulse impulse(const PairState& p, const Vec3& n, double a = 1.0) const noexcept {
     const Vec3 g = contact_velocity(p, n, a);
     const double gn = n.dot(g);
     const Vec3 gt = g - gn * n;
     const double gt_abs = gt.norm();
     const double e = eta(-gn, gt_abs);
-    const Vec3 dv = (-0.5 * (1.0 + m_.eps) * gn) * n - e * gt;
-    const Vec3 dw = (2.0 * e / (m_.q * a)) * n.cross(gt);
-    p.v1 += dv;
-    p.v2 -= dv;
-    p.w1 += dw;
-    p.w2 += dw;
-    CollisionOutcome out;
+    Impulse im;
+    im.dv = (-0.5 * (1.0 + m_.eps) * gn) * n - e * gt;
+    im.dw = (2.0 * e / (m_.q * a)) * n.cross(gt);
+    CollisionOutcome& out = im.outcome;
     out.eta = e;
     out.beta = beta_of_eta(e, m_.q);
     out.sliding = e < eta0_;
     out.g_n = gn;
     out.g_t = gt_abs;
     out.energy_change = energy_change(gn, gt_abs, out.beta);
-    return out;
+    return im;
+  }
+
+  /// Applies the collision to p with unit normal n pointing from sphere 2 to sphere 1, diameter a.
+  /// Callers collide only approaching pairs (n . g < 0).
+  CollisionOutcome apply(PairState& p, const Vec3& n, double a = 1.0) const noexcept {
+    const Impulse im = impulse(p, n, a);
+    p.v1 += im.dv;
+    p.v2 -= im.dv;
+    p.w1 += im.dw;
+    p.w2 += im.dw;
+    return im.outcome;
   }
 
   /// Energy lost per collision (mass 1): -(1/4) [ (1-eps^2) g_n^2 + q/(1+q) (1-beta^2) |g_t|^2 ].

@@ -39,6 +39,9 @@ struct CoolingResult {
   double model_error_bound = 0;  ///< a-priori bound on the relative error of T and R against the full Eq. (18)
   OdeStats stats;
   bool rotation_identically_zero = false;  ///< R0 = 0 and the material produces no rotation (mu = 0, no floor)
+  /// Full model: the time from which the curve is the fixed-point solution in closed form (R/T constant, T on
+  /// Haff's law), because R/T had reached a stable fixed point to within 1 % of rtol; inf if it never did.
+  double fixed_point_from_tau = infinity;
 };
 
 /// A-priori bound on the relative deviation of a model's T and R from those of Eq. (18) over [0, tau_max],
@@ -46,13 +49,22 @@ struct CoolingResult {
 /// model does not apply (e.g. small_mu or smooth with R0 = 0 while the material produces rotation).
 double model_error_bound(CoolingModel model, const Material& m, double T0, double R0, double tau_max);
 
+/// Largest R0/T0 cool() accepts: above it the heating of T by a rotational reservoir R0 >> T0 happens within
+/// less than one rounding step of ln tau.
+inline constexpr double max_initial_ratio = 1e30;
+/// Most output times of one cool() or log_spaced() call (about a second of work and 24 MB of points).
+inline constexpr std::size_t max_output_times = 1'000'000;
+
 /// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
+/// Throws InvalidParameter for T0 outside (0, inf), R0 outside [0, 1e30 T0], and where T or R at an output time
+/// would leave the range of a double ([1e-307, 1e307]); a fixed point of R/T reached on the way is followed in
+/// closed form from there (CoolingResult::fixed_point_from_tau).
 /// Full model variables: s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T), started from a Taylor series at
 /// tau = 1e-7/sqrt(T0); see docs/theory.md for why.
 CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
                    const CoolingOptions& o);
 
-/// n points log-spaced from tau_min to tau_max (n >= 2, 0 < tau_min < tau_max).
+/// n points log-spaced from tau_min to tau_max (2 <= n <= max_output_times, 0 < tau_min < tau_max).
 std::vector<double> log_spaced(double tau_min, double tau_max, int n);
 
 /// Exact Haff law for smooth spheres: T = T0 / (1 + (1-eps^2) sqrt(T0) tau / 8)^2.

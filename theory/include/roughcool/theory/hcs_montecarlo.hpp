@@ -1,6 +1,6 @@
 #pragma once
 // Monte Carlo evaluation of the HCS rates with the RAW collision rule: pairs are drawn from the Maxwellians of
-// Eq. (15), collided with CollisionRule::apply (optionally with the cohesion law, Eq. (31)), and the energy
+// Eq. (15), collided with the increments of CollisionRule::impulse (what apply() adds; optionally with the cohesion law, Eq. (31)), and the energy
 // changes of translation and rotation are averaged with the collision-flux weight |n.v12| of Eq. (10).
 // This shares nothing with the closed form or the quadrature but the collision rule itself.
 //
@@ -41,7 +41,7 @@ struct MonteCarloRates {
   std::uint64_t samples = 0;
 };
 
-/// Rates at (T, R), T > 0, R >= 0 (finite), by Monte Carlo. Throws InvalidParameter on bad input.
+/// Rates at (T, R) by Monte Carlo; T and R as for hcs_rates (validate_state). Throws InvalidParameter on bad input.
 MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, const MonteCarloOptions& opt = {});
 
 }  // namespace roughcool

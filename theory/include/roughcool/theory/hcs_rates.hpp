@@ -58,10 +58,20 @@ class ReducedRateFunction {
 
  private:
   Material m_;
-  double e0_, emin_, cot0_sq_, cotmin_sq_, normal_;
+  double e0_, emin_, cot0_, cot0_sq_, cotmin_, cotmin_sq_, normal_;
 };
 
-/// Rates at (T, R) from the closed form. T > 0, R >= 0.
+/// Largest T and R of a state: dT/dtau = T^{3/2} a_T must be a finite double (1e200^{3/2} = 1e300). The reduced
+/// rates and the logarithmic forms hold beyond; ask for those (hcs_reduced_rates) there.
+inline constexpr double max_state_temperature = 1e200;
+
+/// Throws InvalidParameter unless T in (0, 1e200] and R in [0, 1e200].
+void validate_state(double T, double R);
+
+/// The rates at (T, R) in every form, from reduced rates at alpha = R/(qT) of any method. Validates (T, R).
+HcsRates rates_at_state(const ReducedRates& reduced, double T, double R);
+
+/// Rates at (T, R) from the closed form; T and R as validate_state allows.
 HcsRates hcs_rates(const Material& m, double T, double R);
 
 namespace detail {

@@ -62,6 +62,14 @@ using OdeObserver = std::function<void(double t, std::span<const double> y)>;
 OdeStats integrate(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
                    const OdeOptions& o, const OdeObserver& observer);
 
+/// Called after the observer at each output; returning true ends the integration there (later outputs are not
+/// reached). Lets a caller finish analytically once the solution has reached a regime it knows in closed form.
+using OdeStopCondition = std::function<bool(double t, std::span<const double> y)>;
+
+/// integrate() that stops after the first output at which stop(t, y) returns true.
+OdeStats integrate_until(const OdeProblem& p, double t0, std::span<const double> y0, std::span<const double> t_out,
+                         const OdeOptions& o, const OdeObserver& observer, const OdeStopCondition& stop);
+
 /// Throws InvalidParameter naming the first option outside its range.
 void validate(const OdeOptions& o);
 

@@ -1,0 +1,35 @@
+# Numeric limits of the theory commands: an allowed value gives the right answer, a value outside what a double can
+# hold is refused naming the quantity and its range (exit 2, one line) - never an internal message, inf or NaN.
+# Included from tests/CMakeLists.txt (uses roughcool_cli_test defined there).
+
+# mu >= 1e154 (mu^2 overflows) is the mu -> inf answer, Eq. (24): k = 0.867077381262 at eps = 0.9, beta0 = 0.5.
+roughcool_cli_test(ratio_mu_1e300_is_mu_inf 0 "k = 0\\.8670773812" ratio --mu 1e300)
+roughcool_cli_test(ratio_mu_1e154_is_mu_inf 0 "k = 0\\.8670773812" ratio --mu 1e154)
+roughcool_cli_test(fig6_mu_1e300_is_mu_inf 0 "\n0\\.9,0\\.8670773812" fig6 --mu 1e300 --points 11)
+roughcool_cli_test(derive_mu_1e300 0 "steps agree within their tolerance" derive --mu 1e300 --samples 100000)
+
+# The conservative limit (eps = 1, mu = inf, beta0 = 1): T + R conserved, equipartition T = R = 1/2, at any tau.
+roughcool_cli_test(cool_conservative_tau_1e300 0 "\n1\\.0000000000000001e\\+300,0\\.4999999999[0-9]*,0\\.4999999999"
+                   cool --eps 1 --mu inf --beta0 1 --tau-max 1e300 --points 5)
+roughcool_cli_test(cool_conservative_tau_1e10 0 "\n10000000000,0\\.4999999999[0-9]*,0\\.4999999999"
+                   cool --eps 1 --mu inf --beta0 1 --tau-max 1e10 --points 5)
+
+# Results a double cannot hold, and inputs beyond the supported range, are refused by name.
+roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: T\\(tau = .*\\) = exp\\(-[0-9.]+\\) is out of range: allowed \\[1e-307, 1e307\\]"
+                   cool --tau-max 1e300)
+roughcool_cli_test(cool_T0_1e-300_underflows_R 2 "R\\(tau = 0\\.001\\) = exp\\(-[0-9.]+\\) is out of range" cool --T0 1e-300)
+roughcool_cli_test(cool_mu_1e-200_underflows_R 2 "R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\) is out of range" cool --mu 1e-200)
+roughcool_cli_test(cool_q_1e-200_underflows_R 2 "R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\) is out of range" cool --q 1e-200)
+roughcool_cli_test(cool_R0_1e50_range 2 "R0 = 1e\\+50 is out of range: allowed \\[0, 1e30 T0\\]" cool --R0 1e50)
+roughcool_cli_test(cool_R0_1e30 0 "\n1000000,2\\.6837281385" cool --R0 1e30 --points 5)
+roughcool_cli_test(cool_points_1e8_range 2 "points = 100000000 is out of range: allowed an integer in \\[2, 1000000\\]"
+                   cool --points 100000000)
+roughcool_cli_test(rates_T_1e300_range 2 "T = 1e\\+300 is out of range: allowed \\(0, 1e200\\]" rates --T 1e300)
+roughcool_cli_test(rates_montecarlo_T_1e300_range 2 "T = 1e\\+300 is out of range: allowed \\(0, 1e200\\]"
+                   rates --T 1e300 --method montecarlo --samples 1000)
+
+# Extreme ratios: the quadrature at alpha = 2.5e300 and Monte Carlo at alpha = 2.5e40 against the closed form
+# (a_R ~ -5.8987e149 and -5.8987e19: -2 alpha A with A ~ alpha^{-1/2} in the sliding range).
+roughcool_cli_test(rates_quadrature_R_1e300 0 "\"a_T\":0\\.178125[0-9]*,\"a_R\":-5\\.89866178[0-9]*e\\+149"
+                   rates --R 1e300 --method quadrature --json)
+roughcool_cli_test(rates_montecarlo_R_1e40 0 "\"a_R\":-5\\.9[0-9]*e\\+19" rates --R 1e40 --method montecarlo --samples 100000 --json)
