@@ -13,6 +13,7 @@
 
 #include "mp_reference.hpp"
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/phase_boundary.hpp"  // mu2, Eq. (27)
 
 using namespace roughcool;
 

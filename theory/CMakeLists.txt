@@ -12,6 +12,7 @@ roughcool_add_library(theory
     src/hcs_quadrature.cpp
     src/hcs_montecarlo.cpp
     src/integrators.cpp
+    src/small_mu.cpp
     src/cooling.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers
   PRIVATE_LIBS fmt::fmt GSL::gsl roughcool_sundials_cvode

@@ -14,6 +14,7 @@
 #include "roughcool/theory/hcs_rates.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
 #include "roughcool/theory/random.hpp"
+#include "roughcool/theory/small_mu.hpp"
 
 namespace roughcool::compare {
 
@@ -137,12 +138,11 @@ std::vector<DerivationStep> derivation_walkthrough(const Material& m, const Deri
   {
     Material s = m;
     s.mu = 1e-6;
-    const double cot0 = abs_cot_gamma0(s), delta = std::atan(1 / cot0);
-    const double K = std::numbers::pi * delta * (1 + s.beta0) / (8 * (1 + q));
+    const double delta = small_mu_delta(s);
     const double alpha_big = 10.0;  // rotation-dominated state where Eq. (21) is the leading term
     const auto full = hcs_reduced_rates(s, alpha_big);
-    // Eq. (21) in reduced form: dR/dtau = -K T R / sqrt(T + R/q) -> a_R = -K q alpha / sqrt(1 + alpha)
-    const double eq21 = -K * q * alpha_big / std::sqrt(1 + alpha_big);
+    // Eq. (21) in reduced form (small_mu.hpp): a_R = -K q alpha / sqrt(1 + alpha)
+    const double eq21 = small_mu_reduced_rates(s, alpha_big).rot;
     out.push_back(step("(20), (21)", "for mu -> 0 the rotational rate is Eq. (21) to leading order in delta",
                        "closed form at mu = 1e-6, R/(qT) = 10", "Eq. (21)", full.rot, eq21, rel(full.rot, eq21),
                        10 * delta, "the next order is O(delta) relative; delta = " + std::to_string(delta)));

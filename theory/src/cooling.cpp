@@ -12,6 +12,7 @@
 
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
+#include "roughcool/theory/small_mu.hpp"
 
 namespace roughcool {
 
@@ -23,11 +24,6 @@ std::string_view to_string(CoolingModel m) {
     case CoolingModel::automatic: return "auto";
   }
   return "?";
-}
-
-double haff_temperature(double eps, double T0, double tau) {
-  const double d = 1.0 + (1.0 - eps * eps) * std::sqrt(T0) * tau / 8.0;
-  return T0 / (d * d);
 }
 
 std::vector<double> log_spaced(double tau_min, double tau_max, int n) {
@@ -44,13 +40,6 @@ std::vector<double> log_spaced(double tau_min, double tau_max, int n) {
 }
 
 namespace {
-
-// Eq. (21) coefficient: dR/dtau = -K T R / sqrt(T + R/q), K = pi delta (1+beta0) / (8 (1+q)), delta = pi - gamma0.
-double small_mu_K(const Material& m) {
-  const double cot0 = abs_cot_gamma0(m);
-  const double delta = std::atan2(1.0, cot0);  // tan(delta) = 1/|cot gamma0|
-  return std::numbers::pi * delta * (1.0 + m.beta0) / (8.0 * (1.0 + m.q));
-}
 
 bool produces_no_rotation(const Material& m) { return m.mu == 0.0 && m.beta_min == -1.0; }
 

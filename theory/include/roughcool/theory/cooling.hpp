@@ -7,12 +7,13 @@
 
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/small_mu.hpp"  // haff_temperature, used with the small_mu and smooth models
 
 namespace roughcool {
 
 enum class CoolingModel {
   full,       ///< Eq. (18), closed form of hcs_rates.hpp, integrated numerically
-  small_mu,   ///< Eqs. (20)-(21): Haff's law for T (exact), Eq. (21) for R; leading order in delta = pi - gamma0
+  small_mu,   ///< Eqs. (20)-(21) (small_mu.hpp): Haff's law for T (exact), Eq. (21) for R; leading order in delta
   smooth,     ///< Haff's law for T, R constant: exact when mu = 0 and there is no beta_min floor
   automatic,  ///< the cheapest of smooth, small_mu, full whose a-priori error bound meets the tolerance
 };
@@ -67,7 +68,5 @@ CoolingResult cool(const Material& m, double T0, double R0, std::span<const doub
 /// n points log-spaced from tau_min to tau_max (2 <= n <= max_output_times, 0 < tau_min < tau_max).
 std::vector<double> log_spaced(double tau_min, double tau_max, int n);
 
-/// Exact Haff law for smooth spheres: T = T0 / (1 + (1-eps^2) sqrt(T0) tau / 8)^2.
-double haff_temperature(double eps, double T0, double tau);
 
 }  // namespace roughcool

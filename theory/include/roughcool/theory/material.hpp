@@ -32,7 +32,4 @@ inline double abs_cot_gamma0(const Material& m) {
   return 2.0 * eta0(m) / ((1.0 + m.eps) * m.mu);
 }
 
-/// Eq. (27): the friction above which f(x) has a zero for large x.
-inline double mu2(double eps) { return std::sqrt((1.0 - eps) / (1.0 + eps)); }
-
 }  // namespace roughcool

@@ -1,11 +1,15 @@
 #pragma once
 // Phase boundaries of the homogeneous cooling state: mu2(eps), Eq. (27), and the fold mu1(eps, beta0) where
 // f of Eq. (23) acquires a double zero (f = 0 and df/dx = 0). Derivation and method: docs/phase.md.
+#include <cmath>
 #include <vector>
 
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool {
+
+/// Eq. (27): the friction above which f(x) of Eq. (23) has a zero for large x (its limit, Eq. (26), is positive).
+inline double mu2(double eps) { return std::sqrt((1.0 - eps) / (1.0 + eps)); }
 
 /// A point on the fold curve.
 struct FoldPoint {
