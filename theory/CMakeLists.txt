@@ -12,6 +12,9 @@ roughcool_add_library(theory
     src/hcs_quadrature.cpp
     src/hcs_montecarlo.cpp
     src/integrators.cpp
+    src/ode_rk4.cpp
+    src/ode_cvode.cpp
+    src/ode_gsl.cpp
     src/small_mu.cpp
     src/cooling.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers
