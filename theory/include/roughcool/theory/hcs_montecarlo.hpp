@@ -4,7 +4,7 @@
 // changes of translation and rotation are averaged with the collision-flux weight |n.v12| of Eq. (10).
 // This shares nothing with the closed form or the quadrature but the collision rule itself.
 //
-// Normalisation (docs/rates.md): with mass 1 and the time unit of the spec (tau = nu sqrt(T_tr(0)) t),
+// Normalisation (docs/rates.md): with mass 1 and the time unit tau = nu sqrt(T_tr(0)) t of Eq. (18),
 //   dT/dtau = (sqrt(pi)/4) E[ max(0, -g_n) dE_tr ],   dR/dtau = (sqrt(pi)/4) E[ max(0, -g_n) dE_rot ],
 // where dE is the energy change of the pair (both spheres) and E[] is over v1, v2 ~ N(0, T), w1, w2 ~ N(0, R/I),
 // I = q a^2/4, a = 1, at a fixed normal n. Smooth spheres give Haff's law -(1-eps^2)/4 T^{3/2} exactly.

@@ -1,5 +1,5 @@
 #pragma once
-// Homogeneous-cooling-state rates, Eq. (18) of Herbst, Huthmann & Zippelius (2000), in the spec's
+// Homogeneous-cooling-state rates, Eq. (18) of Herbst, Huthmann & Zippelius (2000), in the
 // dimensionless units: T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t.
 //
 // The rates are homogeneous of degree 3/2 in (T, R):
@@ -30,7 +30,8 @@ struct HcsRates {
 
 /// Closed form of Eq. (18), rearranged so that it stays accurate in every limit (mu -> 0, mu = inf,
 /// alpha -> 0 and -> inf, beta0 -> -1) and extended to the beta_min floor (which the paper's Eq. (18) lacks).
-/// With u = sin^2(phi) (spec's variable), the collision integral reduces to the two moments
+/// With u = sin^2(phi), tan(pi - gamma) = sqrt(1+alpha) tan(phi) (docs/theory.md), the collision integral
+/// reduces to the two moments
 ///   A = int_0^1 eta(u) u du,  B = int_0^1 eta(u)^2 u du,
 ///   a_T = -(1-eps^2)/4 + 2 (1+alpha) B - 2 A,   a_R = 2 (1+alpha) B / q - 2 alpha A,
 /// which are evaluated in closed form; see docs/theory.md for the derivation and the stable rearrangements.
