@@ -26,6 +26,7 @@ roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIB
 
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
+roughcool_add_test(test_small_mu SOURCES test_small_mu.cpp LIBS roughcool::theory)
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
 roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
@@ -43,6 +44,7 @@ function(roughcool_cli_test name code pattern)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh ${code} ${pattern} -- $<TARGET_FILE:roughcool> ${ARGN})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli/numeric_limits.cmake)
 
 # roughcool cool / fig7: bad input is one line and exit code 2; good input writes the table.
 roughcool_cli_test(cool_default 0 "^tau,T,R,R_over_T" cool --points 3)

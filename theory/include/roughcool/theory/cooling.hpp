@@ -7,12 +7,13 @@
 
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/small_mu.hpp"  // haff_temperature, used with the small_mu and smooth models
 
 namespace roughcool {
 
 enum class CoolingModel {
   full,       ///< Eq. (18), closed form of hcs_rates.hpp, integrated numerically
-  small_mu,   ///< Eqs. (20)-(21): Haff's law for T (exact), Eq. (21) for R; leading order in delta = pi - gamma0
+  small_mu,   ///< Eqs. (20)-(21) (small_mu.hpp): Haff's law for T (exact), Eq. (21) for R; leading order in delta
   smooth,     ///< Haff's law for T, R constant: exact when mu = 0 and there is no beta_min floor
   automatic,  ///< the cheapest of smooth, small_mu, full whose a-priori error bound meets the tolerance
 };
@@ -39,6 +40,9 @@ struct CoolingResult {
   double model_error_bound = 0;  ///< a-priori bound on the relative error of T and R against the full Eq. (18)
   OdeStats stats;
   bool rotation_identically_zero = false;  ///< R0 = 0 and the material produces no rotation (mu = 0, no floor)
+  /// Full model: the time from which the curve is the fixed-point solution in closed form (R/T constant, T on
+  /// Haff's law), because R/T had reached a stable fixed point to within 1 % of rtol; inf if it never did.
+  double fixed_point_from_tau = infinity;
 };
 
 /// A-priori bound on the relative deviation of a model's T and R from those of Eq. (18) over [0, tau_max],
@@ -46,16 +50,23 @@ struct CoolingResult {
 /// model does not apply (e.g. small_mu or smooth with R0 = 0 while the material produces rotation).
 double model_error_bound(CoolingModel model, const Material& m, double T0, double R0, double tau_max);
 
+/// Largest R0/T0 cool() accepts: above it the heating of T by a rotational reservoir R0 >> T0 happens within
+/// less than one rounding step of ln tau.
+inline constexpr double max_initial_ratio = 1e30;
+/// Most output times of one cool() or log_spaced() call (about a second of work and 24 MB of points).
+inline constexpr std::size_t max_output_times = 1'000'000;
+
 /// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
+/// Throws InvalidParameter for T0 outside (0, inf), R0 outside [0, 1e30 T0], and where T or R at an output time
+/// would leave the range of a double ([1e-307, 1e307]); a fixed point of R/T reached on the way is followed in
+/// closed form from there (CoolingResult::fixed_point_from_tau).
 /// Full model variables: s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T), started from a Taylor series at
 /// tau = 1e-7/sqrt(T0); see docs/theory.md for why.
 CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
                    const CoolingOptions& o);
 
-/// n points log-spaced from tau_min to tau_max (n >= 2, 0 < tau_min < tau_max).
+/// n points log-spaced from tau_min to tau_max (2 <= n <= max_output_times, 0 < tau_min < tau_max).
 std::vector<double> log_spaced(double tau_min, double tau_max, int n);
 
-/// Exact Haff law for smooth spheres: T = T0 / (1 + (1-eps^2) sqrt(T0) tau / 8)^2.
-double haff_temperature(double eps, double T0, double tau);
 
 }  // namespace roughcool

@@ -1,10 +1,10 @@
 #pragma once
 // Monte Carlo evaluation of the HCS rates with the RAW collision rule: pairs are drawn from the Maxwellians of
-// Eq. (15), collided with CollisionRule::apply (optionally with the cohesion law, Eq. (31)), and the energy
+// Eq. (15), collided with the increments of CollisionRule::impulse (what apply() adds; optionally with the cohesion law, Eq. (31)), and the energy
 // changes of translation and rotation are averaged with the collision-flux weight |n.v12| of Eq. (10).
 // This shares nothing with the closed form or the quadrature but the collision rule itself.
 //
-// Normalisation (docs/rates.md): with mass 1 and the time unit of the spec (tau = nu sqrt(T_tr(0)) t),
+// Normalisation (docs/rates.md): with mass 1 and the time unit tau = nu sqrt(T_tr(0)) t of Eq. (18),
 //   dT/dtau = (sqrt(pi)/4) E[ max(0, -g_n) dE_tr ],   dR/dtau = (sqrt(pi)/4) E[ max(0, -g_n) dE_rot ],
 // where dE is the energy change of the pair (both spheres) and E[] is over v1, v2 ~ N(0, T), w1, w2 ~ N(0, R/I),
 // I = q a^2/4, a = 1, at a fixed normal n. Smooth spheres give Haff's law -(1-eps^2)/4 T^{3/2} exactly.
@@ -41,7 +41,7 @@ struct MonteCarloRates {
   std::uint64_t samples = 0;
 };
 
-/// Rates at (T, R), T > 0, R >= 0 (finite), by Monte Carlo. Throws InvalidParameter on bad input.
+/// Rates at (T, R) by Monte Carlo; T and R as for hcs_rates (validate_state). Throws InvalidParameter on bad input.
 MonteCarloRates hcs_rates_montecarlo(const Material& m, double T, double R, const MonteCarloOptions& opt = {});
 
 }  // namespace roughcool
