@@ -133,7 +133,7 @@ void run_sim(SimOptions& o) {
   };
 
   ProgressBar bar;
-  std::vector<sim::RunResult> results;
+  std::vector<sim::SimRunResult> results;
   // A collapse still writes every row measured before it; the exception is rethrown after the files are written
   // (exit 1, its one message on stderr).
   std::exception_ptr collapse;
@@ -157,7 +157,7 @@ void run_sim(SimOptions& o) {
   if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
       Metadata mk = meta;
-      const sim::RunResult& r = results[static_cast<std::size_t>(k)];
+      const sim::SimRunResult& r = results[static_cast<std::size_t>(k)];
       mk.set("stream", k).set("collisions", r.collisions).set("tc_elastic_collisions", r.tc_elastic);
       record_end(mk, r);
       write_table(mk, replica_rows(r), false,
@@ -178,7 +178,7 @@ void run_sim(SimOptions& o) {
   } else {
     meta.set("stopped_by", "tau_max");
   }
-  const Table t = series_table(results, meta);
+  const Table t = series_table({results.begin(), results.end()}, meta);
   write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
   if (collapse) std::rethrow_exception(collapse);
 }

@@ -6,5 +6,6 @@ roughcool_add_library(sim
     src/snapshot.cpp
     src/run.cpp
     src/dsmc.cpp
+    src/protocol.cpp
   PUBLIC_LIBS roughcool::theory
   PRIVATE_LIBS fmt::fmt Threads::Threads)

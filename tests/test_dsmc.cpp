@@ -25,12 +25,11 @@ Material material(double eps, double mu, double beta0) {
   m.beta0 = beta0;
   return m;
 }
-RunOptions grid(double tau_max, int ppd = 5, double tau_first = 1.0) {
-  RunOptions o;
+SeriesOptions grid(double tau_max, int ppd = 5, double tau_first = 1.0) {
+  SeriesOptions o;
   o.tau_max = tau_max;
   o.points_per_decade = ppd;
   o.tau_first = tau_first;
-  o.checkpoints = false;
   return o;
 }
 // First Sonine coefficient of the HCS of smooth inelastic spheres in d = 3, van Noije & Ernst, Granular Matter 1,
@@ -113,7 +112,7 @@ TEST_CASE("initial slopes from a Maxwellian agree with the closed-form rates of 
     p.R0 = R0;
     p.seed = 17;
     const double tau1 = 0.2;
-    RunOptions o = grid(tau1, 1, tau1);
+    SeriesOptions o = grid(tau1, 1, tau1);
     const auto res = run_dsmc_replicas(p, o, 16, 1);
     const auto mean = replica_means(res);
     const auto& last = mean.back();
@@ -177,7 +176,7 @@ TEST_CASE("determinism: same seed gives identical series whatever the thread cou
   p.material = material(0.8, 0.3, 0.4);
   p.cohesion.kappa = 0.1;
   p.seed = 9;
-  const RunOptions o = grid(50.0, 5, 0.1);
+  const SeriesOptions o = grid(50.0, 5, 0.1);
   const auto a = run_dsmc_replicas(p, o, 3, 1);
   const auto b = run_dsmc_replicas(p, o, 3, 2);
   REQUIRE(a.size() == b.size());
@@ -256,7 +255,7 @@ TEST_CASE("snapshots are written in the sim/snapshot.hpp format and read back") 
   p.N = 500;
   p.material = material(0.9, 0.5, 0.5);
   p.seed = 4;
-  RunOptions o = grid(30.0, 1, 1.0);
+  SeriesOptions o = grid(30.0, 1, 1.0);
   o.snapshot_tau = {5.0, 30.0};
   o.dir = dir.string();
   const RunResult r = run_dsmc(p, o);

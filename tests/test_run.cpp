@@ -41,17 +41,17 @@ TEST_CASE("run: a run resumed from its checkpoint is bit-identical to an uninter
   o.tau_max = 200;
   o.checkpoint_seconds = 0;  // checkpoint at every synchronisation point
   o.dir = fresh_dir("straight").string();
-  const RunResult straight = run(p, o);
+  const SimRunResult straight = run(p, o);
 
   RunOptions a = o;
   a.dir = fresh_dir("resumed").string();
   a.tau_max = 40;
-  const RunResult first = run(p, a);
+  const SimRunResult first = run(p, a);
   REQUIRE(fs::exists(fs::path(a.dir) / "checkpoint.bin"));
   RunOptions b = a;
   b.tau_max = 200;
   b.resume = true;
-  const RunResult second = run(p, b);
+  const SimRunResult second = run(p, b);
   CHECK(second.resumed);
   CHECK(second.resumed_from_tau > 10);
   CHECK(second.resumed_from_tau < 40);
@@ -70,7 +70,7 @@ TEST_CASE("run: on_checkpoint gets the rows so far, each time a prefix of the fi
     CHECK(q.stream == p.stream);
     seen.push_back(rows);
   };
-  const RunResult r = run(p, o);
+  const SimRunResult r = run(p, o);
   REQUIRE(seen.size() >= 2);
   for (std::size_t k = 0; k < seen.size(); ++k) {
     REQUIRE(seen[k].size() < r.rows.size());
@@ -140,7 +140,7 @@ TEST_CASE("run: snapshots hold the state at the requested tau") {
   o.tau_max = 10;
   o.snapshot_tau = {0.5, 10};
   o.dir = fresh_dir("snap").string();
-  const RunResult r = run(p, o);
+  const SimRunResult r = run(p, o);
   REQUIRE(r.snapshots.size() == 2);
   const Snapshot s = read_snapshot(r.snapshots[1]);
   CHECK(s.N == p.N);
@@ -195,7 +195,7 @@ Params collapsing() {
 }
 // The rows a stopped run must hold: grid points strictly before the stop, in order, finite, and physically
 // sensible for smooth inelastic spheres (energy only decreases, spins stay zero, collision count grows).
-void check_rows_before(const RunResult& r, const RunOptions& o) {
+void check_rows_before(const SimRunResult& r, const RunOptions& o) {
   const std::vector<double> grid = tau_grid(o);
   std::size_t expected = 0;
   while (expected < grid.size() && grid[expected] < r.stopped_at_tau) ++expected;
@@ -222,7 +222,7 @@ TEST_CASE("run: inelastic collapse stops the run with every row measured before 
   o.tau_max = 100;
   o.checkpoint_seconds = 0;
   o.dir = fresh_dir("collapse").string();
-  std::vector<RunResult> got;
+  std::vector<SimRunResult> got;
   try {
     run(p, o);
     FAIL("expected inelastic collapse");
@@ -231,8 +231,8 @@ TEST_CASE("run: inelastic collapse stops the run with every row measured before 
     CHECK(std::string(e.what()).find("inelastic collapse") != std::string::npos);
   }
   REQUIRE(got.size() == 1);
-  const RunResult& r = got[0];
-  CHECK(r.stopped_by == RunResult::StoppedBy::collapse);
+  const SimRunResult& r = got[0];
+  CHECK(r.stopped_by == SimRunResult::StoppedBy::collapse);
   CHECK(r.stop_message.find("inelastic collapse") != std::string::npos);
   CHECK(r.stopped_at_tau > 0.1);  // not at the switch: there are rows to keep
   CHECK(r.stopped_at_tau < o.tau_max);
@@ -252,7 +252,7 @@ TEST_CASE("run: inelastic collapse stops the run with every row measured before 
     FAIL("expected inelastic collapse after resuming");
   } catch (const RunCollapsed& e) {
     REQUIRE(e.results().size() == 1);
-    const RunResult& s = e.results()[0];
+    const SimRunResult& s = e.results()[0];
     CHECK(s.resumed);
     CHECK(s.stopped_at_tau == r.stopped_at_tau);
     CHECK(same_rows(s.rows, r.rows));
@@ -273,18 +273,18 @@ TEST_CASE("run: a collapsing replica keeps its rows, the others run to tau_max, 
       return e.results();
     }
     FAIL("expected inelastic collapse");
-    return std::vector<RunResult>{};
+    return std::vector<SimRunResult>{};
   };
-  const std::vector<RunResult> got = collect(2);
+  const std::vector<SimRunResult> got = collect(2);
   REQUIRE(got.size() == 3);
-  CHECK(got[0].stopped_by == RunResult::StoppedBy::collapse);
+  CHECK(got[0].stopped_by == SimRunResult::StoppedBy::collapse);
   check_rows_before(got[0], o);
   for (int k = 1; k < 3; ++k) {
-    CHECK(got[k].stopped_by == RunResult::StoppedBy::tau_max);
+    CHECK(got[k].stopped_by == SimRunResult::StoppedBy::tau_max);
     CHECK(got[k].rows.size() == tau_grid(o).size());
   }
   // Same results whatever the thread count, collapse or not.
-  const std::vector<RunResult> one = collect(1);
+  const std::vector<SimRunResult> one = collect(1);
   REQUIRE(one.size() == 3);
   for (int k = 0; k < 3; ++k) CHECK(same_rows(one[k].rows, got[k].rows));
   // The means are over all three replicas, at the grid points all of them reached.
@@ -309,7 +309,7 @@ TEST_CASE("run: work_fraction follows the collisions a run makes, elastic and co
     RunOptions o;
     o.tau_max = 100;
     o.points_per_decade = 5;
-    const RunResult r = run(p, o);
+    const SimRunResult r = run(p, o);
     const double total = r.rows.back().collisions_per_particle;
     for (const Row& row : r.rows) {
       if (row.tau < 10) continue;

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include "particle_math.hpp"
 #include "roughcool/sim/snapshot.hpp"
-#include "stop_points.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::sim {
@@ -85,7 +85,7 @@ void Dsmc::rescale() {
   if (!(T_sim > 0.0) || !std::isfinite(T_sim))
     throw SolverFailure(fmt::format("DSMC: translational temperature {} at tau = {}", T_sim, tau_));
   // Hard spheres are scale invariant: v -> f v with the time unit stretched by 1/f. Only cohesion has a velocity
-  // scale, so kappa is converted: kappa_sim = S^(6/5) kappa_phys (Eq. (31): kappa |g_n|^(-1/5) ~ velocity).
+  // scale, so kappa is converted.
   const double f = 1.0 / std::sqrt(T_sim);
   double vmax2 = 0;
   for (std::size_t i = 0; i < N; ++i) {
@@ -96,7 +96,7 @@ void Dsmc::rescale() {
     vmax2 = std::max(vmax2, sq3(&v_[3 * i]));
   }
   S_ *= f;
-  rule_ = CollisionRule(p_.material, Cohesion{p_.cohesion.kappa * std::pow(S_, 1.2)});
+  rule_ = CollisionRule(p_.material, detail::cohesion_in_engine_units(p_.cohesion, S_));
   // |v_i - v_j| <= |v_i| + |v_j| <= 2 max_k |v_k|: a strict majorant for every pair, so the thinning is exact.
   w_max_ = 2.0 * std::sqrt(vmax2);
   new_segment();
@@ -128,15 +128,9 @@ void Dsmc::collide_candidate() {
   const Vec3 n = c * e + s * (std::cos(phi) * b1 + std::sin(phi) * b2);
   double* wi = &w_[3 * i];
   double* wj = &w_[3 * j];
-  PairState ps{Vec3(vi[0], vi[1], vi[2]), Vec3(vj[0], vj[1], vj[2]), Vec3(wi[0], wi[1], wi[2]),
-               Vec3(wj[0], wj[1], wj[2])};
+  PairState ps = detail::pack_pair(vi, vj, wi, wj);
   const CollisionOutcome out = rule_.apply(ps, n, 1.0);
-  for (int d = 0; d < 3; ++d) {
-    vi[d] = ps.v1[d];
-    vj[d] = ps.v2[d];
-    wi[d] = ps.w1[d];
-    wj[d] = ps.w2[d];
-  }
+  detail::unpack_pair(ps, vi, vj, wi, wj);
   dE_book_ += out.energy_change / (S_ * S_);
   ++collisions_;
   // Keep the majorant strict: a collision may make a particle faster than the current bound.
@@ -174,20 +168,34 @@ void Dsmc::run_collisions(std::uint64_t n) {
   }
 }
 
-namespace {
-double temp_about_mean(const std::vector<double>& a, std::size_t N) {
-  double m[3] = {0, 0, 0}, s = 0;
-  for (std::size_t i = 0; i < N; ++i)
-    for (int d = 0; d < 3; ++d) m[d] += a[3 * i + d];
-  for (double& x : m) x /= static_cast<double>(N);
-  for (std::size_t i = 0; i < N; ++i)
-    for (int d = 0; d < 3; ++d) s += (a[3 * i + d] - m[d]) * (a[3 * i + d] - m[d]);
-  return s / (3.0 * static_cast<double>(N));
+double Dsmc::T_tr() const {
+  return detail::mean_square_about_mean(p_.N, [this](std::size_t i) { return &v_[3 * i]; }) / (S_ * S_);
 }
-}  // namespace
+double Dsmc::T_rot() const {
+  return inertia_ * detail::mean_square_about_mean(p_.N, [this](std::size_t i) { return &w_[3 * i]; }) / (S_ * S_);
+}
 
-double Dsmc::T_tr() const { return temp_about_mean(v_, p_.N) / (S_ * S_); }
-double Dsmc::T_rot() const { return inertia_ * temp_about_mean(w_, p_.N) / (S_ * S_); }
+Observables Dsmc::observe() const {
+  const double T = T_tr(), R = T_rot();
+  if (!std::isfinite(T) || !std::isfinite(R))
+    throw SolverFailure(fmt::format("DSMC: non-finite temperature at tau = {}", tau_));
+  return {tau_, T, R, 2.0 * static_cast<double>(collisions_) / static_cast<double>(p_.N)};
+}
+
+Snapshot Dsmc::snapshot() const {
+  Snapshot s;
+  s.N = p_.N;
+  s.scale = S_;
+  s.T_tr = T_tr();
+  s.T_rot = T_rot();
+  s.q = p_.material.q;
+  s.seed = p_.seed;
+  s.stream = p_.stream;
+  s.collisions = collisions_;
+  s.v = v_;
+  s.w = w_;
+  return s;
+}
 
 double Dsmc::energy() const {
   double sv = 0, sw = 0;
@@ -204,70 +212,47 @@ Vec3 Dsmc::momentum() const {
   return m / S_;
 }
 
-// Beyond ~1e20 the run time grows in proportion to tau while the collisions grow only like ln tau (measured:
-// 0.04 s at 1e20, 1.1 s at 1e22 for N = 200); by 1e18 every state has long reached its asymptotic law.
-static void check_tau_max(const RunOptions& opts) {
-  if (opts.tau_max > 1e18) throw InvalidParameter("tau-max", "(0, 1e18] for DSMC", opts.tau_max);
+namespace {
+
+void check_tau_max(const SeriesOptions& opts) {
+  if (opts.tau_max > dsmc_max_tau)
+    throw InvalidParameter("tau-max", fmt::format("(0, {:g}] for DSMC", dsmc_max_tau), opts.tau_max);
 }
 
-RunResult run_dsmc(const DsmcParams& p, const RunOptions& opts) {
+// What made a snapshot, written into it.
+std::string provenance(const DsmcParams& p, const SeriesOptions& opts) {
+  std::string t;
+  add_provenance(t, "roughcool dsmc", "homogeneous Boltzmann-Enskog equation of Walton rough spheres",
+                 "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion,
+                 {{"N", static_cast<double>(p.N)}, {"R0", p.R0}, {"epoch_collisions_per_particle", p.epoch},
+                  {"tau_max", opts.tau_max}});
+  add_provenance(t, "seed", std::to_string(p.seed));
+  add_provenance(t, "stream", std::to_string(p.stream));
+  return t;
+}
+
+}  // namespace
+
+RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts) {
   validate(p);
   validate(opts);
   check_tau_max(opts);
-  if (opts.resume) throw InvalidParameter("resume", "not supported by DSMC (runs are short)", 1.0);
-  const std::vector<detail::StopPoint> stops = detail::stop_points(opts);
   Dsmc d(p);
-  RunResult res;
-  for (const detail::StopPoint& sp : stops) {
-    d.run_to_tau(sp.tau);
-    const double T = d.T_tr(), R = d.T_rot();
-    if (!std::isfinite(T) || !std::isfinite(R))
-      throw SolverFailure(fmt::format("DSMC: non-finite temperature at tau = {}", sp.tau));
-    if (sp.row) res.rows.push_back({sp.tau, T, R, 2.0 * static_cast<double>(d.collisions()) / static_cast<double>(p.N)});
-    if (sp.snap >= 0 && !opts.dir.empty()) {
-      Snapshot s;
-      s.N = p.N;
-      s.tau = sp.tau;
-      s.scale = d.scale();
-      s.T_tr = T;
-      s.T_rot = R;
-      s.q = p.material.q;
-      s.seed = p.seed;
-      s.stream = p.stream;
-      s.collisions = d.collisions();
-      s.v = d.v();
-      s.w = d.w();
-      add_provenance(s.provenance, "roughcool dsmc", "homogeneous Boltzmann-Enskog equation of Walton rough spheres",
-                     "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion,
-                     {{"N", static_cast<double>(p.N)}, {"R0", p.R0}, {"epoch_collisions_per_particle", p.epoch},
-                      {"tau_max", opts.tau_max}});
-      add_provenance(s.provenance, "seed", std::to_string(p.seed));
-      add_provenance(s.provenance, "stream", std::to_string(p.stream));
-      const std::string f =
-          (std::filesystem::path(opts.dir) / snapshot_name(static_cast<std::size_t>(sp.snap), sp.tau)).string();
-      write_snapshot(f, s);
-      res.snapshots.push_back(f);
-    }
-  }
-  res.collisions = d.collisions();
-  return res;
+  return run_protocol(d, opts, provenance(p, opts), 0, {}, [](const Dsmc&) {});
 }
 
-std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const RunOptions& opts, int replicas, int threads) {
-  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
-  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas, int threads) {
+  detail::validate_replicas(replicas, threads);
   validate(p);
   validate(opts);
   check_tau_max(opts);
-  std::vector<RunResult> results(static_cast<std::size_t>(replicas));
-  detail::for_each_replica(replicas, threads, [&](int k) {
+  return run_on_replicas<RunResult>(replicas, threads, [&](int k) {
     DsmcParams pk = p;
     pk.stream = p.stream + static_cast<std::uint64_t>(k);
-    RunOptions o = opts;
+    SeriesOptions o = opts;
     if (replicas > 1 && !opts.dir.empty() && !opts.snapshot_tau.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
-    results[static_cast<std::size_t>(k)] = run_dsmc(pk, o);
+    return run_dsmc(pk, o);
   });
-  return results;
 }
 
 }  // namespace roughcool::sim

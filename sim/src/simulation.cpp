@@ -28,6 +28,7 @@
 
 #include "event_queue.hpp"
 #include "huge_pages.hpp"
+#include "particle_math.hpp"
 #include "roughcool/theory/random.hpp"
 
 namespace roughcool::sim {
@@ -448,8 +449,7 @@ class Engine {
     Vec3 n;
     for (int d = 0; d < 3; ++d) n[d] = min_image(a.r[d] - b.r[d]);
     n.normalize();
-    PairState ps{Vec3(a.v[0], a.v[1], a.v[2]), Vec3(b.v[0], b.v[1], b.v[2]), Vec3(w_[i][0], w_[i][1], w_[i][2]),
-                 Vec3(w_[j][0], w_[j][1], w_[j][2])};
+    PairState ps = pack_pair(a.v, b.v, w_[i].data(), w_[j].data());
     const CollisionRule* rule = &rule_;
     if (!tau_last_.empty()) {
       // t_c model: a sphere that collided less than t_c ago collides elastically (eps = 1, beta = -1).
@@ -461,12 +461,7 @@ class Engine {
       tau_last_[i] = tau_last_[j] = tau;
     }
     const CollisionOutcome out = rule->apply(ps, n, 1.0);
-    for (int d = 0; d < 3; ++d) {
-      a.v[d] = ps.v1[d];
-      b.v[d] = ps.v2[d];
-      w_[i][d] = ps.w1[d];
-      w_[j][d] = ps.w2[d];
-    }
+    unpack_pair(ps, a.v, b.v, w_[i].data(), w_[j].data());
     E_book_ += out.energy_change;
     slot_[i].last = j;
     slot_[j].last = i;
@@ -638,13 +633,8 @@ class Engine {
     update_rule();
   }
 
-  // Cohesion kappa is given for physical velocities; with v_sim = S v_phys the rule needs kappa S^(6/5)
-  // (the Eq. (31) term kappa |g_n|^(-1/5) must scale like |g_n|).
   void update_rule() {
-    if (!switched_) return;
-    Cohesion c = p_.cohesion;
-    c.kappa *= std::pow(S_, 1.2);
-    rule_ = CollisionRule(p_.material, c);
+    if (switched_) rule_ = CollisionRule(p_.material, cohesion_in_engine_units(p_.cohesion, S_));
   }
 
   void check_epoch_energy() {
@@ -746,36 +736,16 @@ class Engine {
   }
 
   double temperature_tr_sim() const {
-    double m[3] = {0, 0, 0};
-    for (const auto& b : body_)
-      for (int d = 0; d < 3; ++d) m[d] += b.v[d];
-    double s = 0;
-    const double n = static_cast<double>(N_);
-    for (const auto& b : body_)
-      for (int d = 0; d < 3; ++d) {
-        const double x = b.v[d] - m[d] / n;
-        s += x * x;
-      }
-    return s / (3.0 * n);
+    return mean_square_about_mean(N_, [this](std::size_t i) { return body_[i].v; });
   }
 
   Observables observe() const {
     Observables o;
     o.tau = tau_now();
-    const double n = static_cast<double>(N_);
-    double mw[3] = {0, 0, 0};
-    for (const auto& w : w_)
-      for (int d = 0; d < 3; ++d) mw[d] += w[d];
-    double sr = 0;
-    for (const auto& w : w_)
-      for (int d = 0; d < 3; ++d) {
-        const double x = w[d] - mw[d] / n;
-        sr += x * x;
-      }
     const double S2 = S_ * S_;
     o.T_tr = temperature_tr_sim() / S2;
-    o.T_rot = inertia_ * sr / (3.0 * n) / S2;
-    o.collisions_per_particle = 2.0 * static_cast<double>(collisions_) / n;  // each collision involves two
+    o.T_rot = inertia_ * mean_square_about_mean(N_, [this](std::size_t i) { return w_[i].data(); }) / S2;
+    o.collisions_per_particle = 2.0 * static_cast<double>(collisions_) / static_cast<double>(N_);  // two each
     return o;
   }
 
@@ -986,6 +956,20 @@ void Simulation::velocities(std::vector<double>& v, std::vector<double>& w) cons
       w[3 * k + d] = e_->w_[i][d];
     }
   }
+}
+Snapshot Simulation::snapshot() const {
+  const Observables o = observe();
+  Snapshot s;
+  s.N = e_->N_;
+  s.scale = e_->S_;
+  s.T_tr = o.T_tr;
+  s.T_rot = o.T_rot;
+  s.q = e_->p_.material.q;
+  s.seed = e_->p_.seed;
+  s.stream = e_->p_.stream;
+  s.collisions = e_->collisions_;
+  velocities(s.v, s.w);
+  return s;
 }
 void Simulation::save_state(std::string& out) const { e_->save_state(out); }
 Simulation Simulation::load_state(const Params& p, const std::string& in, std::size_t& pos) {

@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "roughcool/sim/run.hpp"
+#include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/collision.hpp"
 #include "roughcool/theory/material.hpp"
 #include "roughcool/theory/random.hpp"
@@ -51,6 +51,17 @@ class Dsmc {
   void run_to_tau(double tau_stop);
   /// Exactly n more collisions (accepted candidates).
   void run_collisions(std::uint64_t n);
+
+  /// For the run protocol (RunEngine): run_to_tau(tau), then true (DSMC has no synchronisation points to report).
+  bool advance_to(double tau) {
+    run_to_tau(tau);
+    return true;
+  }
+  /// tau, T_tr, T_rot and collisions per particle; SolverFailure if a temperature is not finite.
+  Observables observe() const;
+  /// All velocities and angular velocities (engine units) with N, scale, temperatures, q, seed, stream and the
+  /// collision count; tau and provenance are the protocol's.
+  Snapshot snapshot() const;
 
   double tau() const noexcept { return tau_; }
   std::uint64_t collisions() const noexcept { return collisions_; }
@@ -91,12 +102,17 @@ class Dsmc {
   double dE_book_ = 0;
 };
 
+/// Largest tau_max of a DSMC run: beyond ~1e20 the run time grows in proportion to tau while the collisions grow
+/// only like ln tau; by 1e18 every state has long reached its asymptotic law.
+inline constexpr double dsmc_max_tau = 1e18;
+
 /// One replica to opts.tau_max on the time grid of tau_grid(opts), with snapshots (sim/snapshot.hpp format) in
-/// opts.dir. Checkpoints and resume are not supported (runs are short); opts.resume throws InvalidParameter.
-RunResult run_dsmc(const DsmcParams& p, const RunOptions& opts);
+/// opts.dir. Runs are short: there are no checkpoints.
+RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts);
 
 /// M replicas with stream ids p.stream + 0..M-1 on `threads` threads (0 = all cores); replica k writes snapshots
 /// into dir/replica_k when M > 1. Results come back in replica order: output does not depend on threads.
-std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const RunOptions& opts, int replicas, int threads = 0);
+std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas,
+                                         int threads = 0);
 
 }  // namespace roughcool::sim

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/collision.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
@@ -54,14 +55,6 @@ inline double carnahan_starling_g(double phi) { return (1.0 - 0.5 * phi) / ((1.0
 /// nu = (16/3) sqrt(pi/m) a^2 n g(a) (spec, "Symbols and units"): tau = nu sqrt(T_tr(0)) t. Units a = m = 1.
 double collision_nu(double phi);
 
-/// Measured state in physical units (temperatures in units of T_tr(0)).
-struct Observables {
-  double tau = 0;                       ///< nu sqrt(T_tr(0)) t since the switch (since the start before it)
-  double T_tr = 0;                      ///< translational temperature about the mean velocity
-  double T_rot = 0;                     ///< rotational temperature (I/m per axis) about the mean angular velocity
-  double collisions_per_particle = 0;   ///< since the switch (since the start before it)
-};
-
 /// Result of check_invariants(): empty `problems` means all hold.
 struct InvariantReport {
   double min_distance = 0;              ///< smallest centre distance found (diameter 1)
@@ -71,10 +64,11 @@ struct InvariantReport {
   bool ok() const { return problems.empty(); }
 };
 
-/// Thrown when the collision rate diverges (inelastic collapse). A SolverFailure: the CLI exits with 1.
-class CollapseDetected : public SolverFailure {
+/// Thrown when the collision rate diverges (inelastic collapse). An EngineStopped (a SolverFailure: the CLI exits
+/// with 1): the run protocol keeps the rows measured before.
+class CollapseDetected : public EngineStopped {
  public:
-  using SolverFailure::SolverFailure;
+  using EngineStopped::EngineStopped;
 };
 
 /// Work counters of the engine.
@@ -112,6 +106,8 @@ class Simulation {
   Stop advance(double tau_stop, std::uint64_t max_collisions = std::numeric_limits<std::uint64_t>::max());
   /// Convenience: advance() until tau_stop is reached (through any number of synchronisation points).
   void run_to_tau(double tau_stop);
+  /// For the run protocol (RunEngine): advance(tau_stop); false if it stopped at a synchronisation point first.
+  bool advance_to(double tau_stop) { return advance(tau_stop) != Stop::epoch; }
   /// Convenience: exactly n more collisions.
   void run_collisions(std::uint64_t n);
 
@@ -132,6 +128,9 @@ class Simulation {
 
   /// Velocities and angular velocities, in engine (scaled) units: physical = value / scale().
   void velocities(std::vector<double>& v, std::vector<double>& w) const;
+  /// All velocities and angular velocities (engine units, original numbering) with N, scale, temperatures, q,
+  /// seed, stream and the collision count; tau and provenance are the run protocol's.
+  Snapshot snapshot() const;
 
   /// Engine state at the last synchronisation point (checkpoints happen only there, so a resumed run makes the
   /// same floating-point operations as an uninterrupted one). Only valid right after advance() returned

@@ -1,0 +1,173 @@
+#include "roughcool/sim/protocol.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <thread>
+
+#include "byte_codec.hpp"
+
+namespace roughcool::sim {
+
+void validate(const SeriesOptions& o) {
+  if (!(o.tau_max > 0.0 && std::isfinite(o.tau_max))) throw InvalidParameter("tau-max", "(0, inf)", o.tau_max);
+  if (o.points_per_decade < 1 || o.points_per_decade > 1000)
+    throw InvalidParameter("points-per-decade", "[1, 1000]", o.points_per_decade);
+  if (!(o.tau_first > 0.0 && std::isfinite(o.tau_first))) throw InvalidParameter("tau-first", "(0, inf)", o.tau_first);
+  for (std::size_t i = 0; i < o.snapshot_tau.size(); ++i) {
+    const double t = o.snapshot_tau[i];
+    if (!(t > 0.0 && t <= o.tau_max)) throw InvalidParameter("snapshot-tau", "values in (0, tau_max]", t);
+    if (i > 0 && !(t > o.snapshot_tau[i - 1])) throw InvalidParameter("snapshot-tau", "strictly increasing", t);
+  }
+}
+
+std::vector<double> tau_grid(const SeriesOptions& o) {
+  std::vector<double> g{0.0};
+  const double ppd = o.points_per_decade;
+  // Integer k keeps the points reproducible: tau_k = 10^(k/ppd).
+  for (long k = static_cast<long>(std::ceil(ppd * std::log10(o.tau_first) - 1e-9));; ++k) {
+    const double t = std::pow(10.0, static_cast<double>(k) / ppd);
+    if (t >= o.tau_max * (1 - 1e-12)) break;
+    g.push_back(t);
+  }
+  g.push_back(o.tau_max);
+  return g;
+}
+
+std::string snapshot_name(std::size_t k, double tau) { return fmt::format("snapshot_{:03d}_tau_{:.6g}.bin", k, tau); }
+
+double work_fraction(double tau, double T_tr, double tau_max) {
+  if (!(tau > 0.0 && T_tr > 0.0)) return 0.0;
+  const double gamma = std::max(0.0, (1.0 / std::sqrt(T_tr) - 1.0) / tau);
+  const double f = gamma * tau_max > 1e-8 ? std::log1p(gamma * tau) / std::log1p(gamma * tau_max) : tau / tau_max;
+  return std::clamp(f, 0.0, 1.0);
+}
+
+std::vector<std::vector<double>> replica_means(const std::vector<const std::vector<Row>*>& r) {
+  std::vector<std::vector<double>> out;
+  if (r.empty()) return out;
+  const std::size_t M = r.size();
+  std::size_t rows = r[0]->size();  // the grid points every replica reached
+  for (const auto* rr : r) rows = std::min(rows, rr->size());
+  for (std::size_t i = 0; i < rows; ++i) {
+    double m[3] = {0, 0, 0}, s2[3] = {0, 0, 0};
+    for (const auto* rr : r) {
+      const Row& x = (*rr)[i];
+      m[0] += x.T;
+      m[1] += x.R;
+      m[2] += x.collisions_per_particle;
+    }
+    for (double& x : m) x /= static_cast<double>(M);
+    for (const auto* rr : r) {
+      const Row& x = (*rr)[i];
+      const double d[3] = {x.T - m[0], x.R - m[1], x.collisions_per_particle - m[2]};
+      for (int c = 0; c < 3; ++c) s2[c] += d[c] * d[c];
+    }
+    // Standard error of the mean: sample standard deviation / sqrt(M); 0 for a single replica.
+    double se[3];
+    for (int c = 0; c < 3; ++c) se[c] = M > 1 ? std::sqrt(s2[c] / static_cast<double>(M - 1) / static_cast<double>(M)) : 0.0;
+    out.push_back({(*r[0])[i].tau, m[0], se[0], m[1], se[1], m[2], se[2]});
+  }
+  return out;
+}
+
+namespace detail {
+
+std::vector<StopPoint> stop_points(const SeriesOptions& opts) {
+  const std::vector<double> grid = tau_grid(opts);
+  std::vector<StopPoint> stops;
+  for (std::size_t a = 0, b = 0; a < grid.size() || b < opts.snapshot_tau.size();) {
+    if (b == opts.snapshot_tau.size() || (a < grid.size() && grid[a] < opts.snapshot_tau[b])) {
+      stops.push_back({grid[a++], true, -1});
+    } else if (a < grid.size() && grid[a] == opts.snapshot_tau[b]) {
+      stops.push_back({grid[a++], true, static_cast<int>(b++)});
+    } else {
+      stops.push_back({opts.snapshot_tau[b], false, static_cast<int>(b)});
+      ++b;
+    }
+  }
+  return stops;
+}
+
+std::size_t resume_stop(const std::vector<StopPoint>& stops, double tau, std::size_t rows, const std::string& path) {
+  // The checkpoint was taken on the way to the first stop at or after its tau; the rows before that stop are in
+  // it (the tau_max row of the run that wrote it never is).
+  std::size_t next = 0, nrows = 0;
+  while (next < stops.size() && stops[next].tau < tau) nrows += stops[next++].row ? 1 : 0;
+  if (nrows != rows) throw InputError(fmt::format("checkpoint '{}' does not match this time grid", path));
+  return next;
+}
+
+void for_each_replica(int replicas, int threads, const std::function<void(int)>& job) {
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  const int nt = std::min(replicas, threads == 0 ? hw : threads);
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(replicas));
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (;;) {
+      const int k = next.fetch_add(1);
+      if (k >= replicas) return;
+      try {
+        job(k);
+      } catch (...) {
+        errors[static_cast<std::size_t>(k)] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nt; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+std::string make_replica_dir(const std::string& dir, int k) {
+  const std::string d = (std::filesystem::path(dir) / fmt::format("replica_{:03d}", k)).string();
+  std::error_code ec;
+  std::filesystem::create_directories(d, ec);
+  if (ec) throw InputError(fmt::format("cannot create directory '{}'", d));
+  return d;
+}
+
+void validate_replicas(int replicas, int threads) {
+  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
+  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+}
+
+void write_checkpoint(const std::string& path, std::string_view magic, std::uint32_t version,
+                      const std::string& payload) {
+  std::string head(magic), tail;
+  put(head, version);
+  put<std::uint32_t>(head, 0);
+  put<std::uint64_t>(head, payload.size());
+  put(tail, crc32(payload.data(), payload.size()));
+  write_file_atomically(path, {head, payload, tail});
+}
+
+std::string read_checkpoint(const std::string& path, std::string_view magic, std::uint32_t version) {
+  const std::string b = read_file(path, "checkpoint");
+  const auto bad = [&](const std::string& why) { return InputError(fmt::format("checkpoint '{}' {}", path, why)); };
+  if (b.size() < 24 || b.compare(0, magic.size(), magic) != 0) throw bad("is not a roughcool checkpoint");
+  std::size_t pos = 8;
+  if (get<std::uint32_t>(b, pos) != version) throw bad("has an unknown format version");
+  if (get<std::uint32_t>(b, pos) != 0) throw bad("is corrupt (reserved header field)");
+  const auto n = get<std::uint64_t>(b, pos);
+  if (n != b.size() - 24 - 4) throw bad("is truncated or corrupt");
+  std::string payload = b.substr(24, n);
+  std::size_t cpos = 24 + n;
+  if (get<std::uint32_t>(b, cpos) != crc32(payload.data(), payload.size())) throw bad("is corrupt (checksum mismatch)");
+  return payload;
+}
+
+void Checkpointer::write() {
+  write_checkpoint(plan_->path, plan_->magic, plan_->version, payload_);
+  pending_ = false;
+}
+
+}  // namespace detail
+}  // namespace roughcool::sim
