@@ -3,6 +3,8 @@
 roughcool_add_library(sim
   SOURCES
     src/simulation.cpp
+    src/engine.cpp
+    src/engine_checkpoint.cpp
     src/snapshot.cpp
     src/run.cpp
     src/dsmc.cpp
