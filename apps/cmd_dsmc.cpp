@@ -17,10 +17,11 @@ namespace {
 struct DsmcCliOptions {
   MaterialOptions mat;
   sim::DsmcParams p;
-  sim::RunOptions run;
+  sim::SeriesOptions run;
   double kappa = 0;
   int replicas = 1;
   bool json = false;
+  bool force = false;
   int threads = 0;
   std::size_t N = 20000;
 };
@@ -29,13 +30,14 @@ void run_dsmc_cmd(DsmcCliOptions& o) {
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
-  o.run.checkpoints = false;
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
+  sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
   prepare_output_directory(o.run.dir);
 
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
+  out_dir.keep();
 
   Metadata meta = Metadata::for_command("dsmc");
   meta.material(o.p.material)
@@ -97,6 +99,7 @@ RegisterCommand reg{"dsmc", [](CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
   c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
+  c->add_flag("--force", o->force, "replace the files of another run in OUT (otherwise such a directory is refused)");
   c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
   c->callback([o] { run_dsmc_cmd(*o); });
 }};

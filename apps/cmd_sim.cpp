@@ -28,6 +28,7 @@ struct SimOptions {
   int replicas = 1;
   int threads = 0;
   bool json = false;
+  bool force = false;
   std::string queue = "calendar";
   std::size_t N = 3250;
 };
@@ -89,6 +90,9 @@ void run_sim(SimOptions& o) {
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
+  sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
+                                       : o.force    ? sim::DirectoryUse::replace
+                                                    : sim::DirectoryUse::fresh);
   prepare_output_directory(o.run.dir);
 
   Metadata meta = Metadata::for_command("sim");
@@ -146,6 +150,7 @@ void run_sim(SimOptions& o) {
     collapse_message = e.what();
     bar.interrupt();
   }
+  out_dir.keep();
 
   std::uint64_t coll = 0, tce = 0;
   for (const auto& r : results) {
@@ -233,7 +238,11 @@ RegisterCommand reg{"sim", [](CLI::App& parent) {
                 "seconds of wall time between checkpoints (0 = at every synchronisation point)")
       ->capture_default_str();
   c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
-  c->add_flag("--resume", o->run.resume, "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run)");
+  auto* resume = c->add_flag("--resume", o->run.resume,
+                             "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run); --tau-max at "
+                             "least that of the run that wrote it");
+  c->add_flag("--force", o->force, "replace the files of another run in OUT (otherwise such a directory is refused)")
+      ->excludes(resume);
   c->add_option("--queue", o->queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)")
       ->check(CLI::IsMember({"calendar", "heap"}))
       ->capture_default_str();

@@ -16,10 +16,11 @@ namespace roughcool::sim {
 
 void validate(const DsmcParams& p) {
   if (p.N < 2) throw InvalidParameter("N", "an integer >= 2", static_cast<double>(p.N));
+  detail::check_memory("N", p.N, dsmc_bytes_per_particle, 1);
   validate(p.material);
   if (!(p.cohesion.kappa >= 0.0 && std::isfinite(p.cohesion.kappa)))
     throw InvalidParameter("cohesion", "[0, inf)", p.cohesion.kappa);
-  if (!(p.R0 >= 0.0 && std::isfinite(p.R0))) throw InvalidParameter("R0", "[0, inf)", p.R0);
+  if (!(p.R0 >= 0.0 && p.R0 <= dsmc_max_R0)) throw InvalidParameter("R0", fmt::format("[0, {:g}]", dsmc_max_R0), p.R0);
   if (!(p.epoch > 0.0 && p.epoch <= 1e6)) throw InvalidParameter("epoch", "(0, 1e6] collisions per particle", p.epoch);
 }
 
@@ -246,6 +247,7 @@ std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOption
   validate(p);
   validate(opts);
   check_tau_max(opts);
+  detail::check_memory("N", p.N, dsmc_bytes_per_particle, detail::concurrent_replicas(replicas, threads));
   return run_on_replicas<RunResult>(replicas, threads, [&](int k) {
     DsmcParams pk = p;
     pk.stream = p.stream + static_cast<std::uint64_t>(k);

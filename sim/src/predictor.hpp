@@ -75,8 +75,8 @@ class Predictor {
   }
 
   /// After a crossing in dimension d, direction dir: only the slab of 9 cells ahead is new; `best` is the
-  /// still valid prediction from before.
-  Prediction slab(const ParticleState& s, const CellGrid& g, std::int32_t i, int d, int dir, Prediction best) {
+  /// still valid prediction from before. Out of line, so that the crossing itself inlines into the event loop.
+  [[gnu::noinline]] Prediction slab(const ParticleState& s, const CellGrid& g, std::int32_t i, int d, int dir, Prediction best) {
     const Slot& sl = s.slot[i];
     const Probe a = probe(s, i);
     const int p = CellGrid::slab_dims[d][0], q = CellGrid::slab_dims[d][1];

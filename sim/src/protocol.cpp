@@ -9,6 +9,8 @@
 #include <exception>
 #include <thread>
 
+#include <unistd.h>
+
 #include "byte_codec.hpp"
 
 namespace roughcool::sim {
@@ -17,7 +19,8 @@ void validate(const SeriesOptions& o) {
   if (!(o.tau_max > 0.0 && std::isfinite(o.tau_max))) throw InvalidParameter("tau-max", "(0, inf)", o.tau_max);
   if (o.points_per_decade < 1 || o.points_per_decade > 1000)
     throw InvalidParameter("points-per-decade", "[1, 1000]", o.points_per_decade);
-  if (!(o.tau_first > 0.0 && std::isfinite(o.tau_first))) throw InvalidParameter("tau-first", "(0, inf)", o.tau_first);
+  if (!(o.tau_first > 0.0 && o.tau_first <= o.tau_max))
+    throw InvalidParameter("tau-first", fmt::format("(0, tau_max = {}]", o.tau_max), o.tau_first);
   for (std::size_t i = 0; i < o.snapshot_tau.size(); ++i) {
     const double t = o.snapshot_tau[i];
     if (!(t > 0.0 && t <= o.tau_max)) throw InvalidParameter("snapshot-tau", "values in (0, tau_max]", t);
@@ -103,8 +106,7 @@ std::size_t resume_stop(const std::vector<StopPoint>& stops, double tau, std::si
 }
 
 void for_each_replica(int replicas, int threads, const std::function<void(int)>& job) {
-  const int hw = std::max(1u, std::thread::hardware_concurrency());
-  const int nt = std::min(replicas, threads == 0 ? hw : threads);
+  const int nt = concurrent_replicas(replicas, threads);
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(replicas));
   std::atomic<int> next{0};
   auto worker = [&] {
@@ -135,8 +137,32 @@ std::string make_replica_dir(const std::string& dir, int k) {
 }
 
 void validate_replicas(int replicas, int threads) {
-  if (replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", replicas);
+  if (replicas < 1 || replicas > max_replicas)
+    throw InvalidParameter("replicas", fmt::format("an integer in [1, {}]", max_replicas), replicas);
   if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+}
+
+double physical_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 0.0;
+}
+
+void check_memory(const char* name, std::size_t count, double bytes_each, int concurrent) {
+  const double memory = physical_memory_bytes();
+  if (memory <= 0) return;
+  const double need = static_cast<double>(count) * bytes_each * concurrent;
+  if (need <= memory) return;
+  const auto most = static_cast<std::uint64_t>(memory / (bytes_each * concurrent));
+  throw InvalidParameter(name,
+                         fmt::format("<= {} on this machine ({:.3g} GB of memory, about {:.0f} bytes each{})", most,
+                                     memory / 1e9, bytes_each,
+                                     concurrent > 1 ? fmt::format(", {} replicas at once", concurrent) : ""),
+                         static_cast<double>(count));
+}
+
+int concurrent_replicas(int replicas, int threads) {
+  const int hw = std::max(1u, std::thread::hardware_concurrency());
+  return std::min(replicas, threads == 0 ? hw : threads);
 }
 
 void write_checkpoint(const std::string& path, std::string_view magic, std::uint32_t version,
@@ -170,4 +196,44 @@ void Checkpointer::write() {
 }
 
 }  // namespace detail
+
+namespace {
+namespace fs = std::filesystem;
+
+// What a run writes into its directory (the CSV names are the commands').
+bool run_file(const fs::directory_entry& e) {
+  const std::string n = e.path().filename().string();
+  const bool digits = n.size() == 11 && n.compare(0, 8, "replica_") == 0 &&
+                      std::all_of(n.begin() + 8, n.end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (digits) return e.is_directory();
+  return n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" ||
+         (n.compare(0, 9, "snapshot_") == 0 && n.size() > 13 && n.compare(n.size() - 4, 4, ".bin") == 0);
+}
+}  // namespace
+
+RunDirectory::RunDirectory(std::string dir, DirectoryUse use) : dir_(std::move(dir)) {
+  std::error_code ec;
+  existed_ = fs::exists(dir_, ec);
+  if (!existed_ || use == DirectoryUse::resume || !fs::is_directory(dir_, ec)) return;
+  std::vector<fs::path> found;
+  for (const auto& e : fs::directory_iterator(dir_, ec))
+    if (run_file(e)) found.push_back(e.path());
+  if (found.empty()) return;
+  std::sort(found.begin(), found.end());
+  if (use == DirectoryUse::fresh)
+    throw InputError(fmt::format("output directory '{}' holds another run's files ({}{}): resume that run, replace "
+                                 "its files or choose another directory",
+                                 dir_, found.front().filename().string(), found.size() > 1 ? ", ..." : ""));
+  for (const auto& f : found) {
+    fs::remove_all(f, ec);
+    if (ec) throw InputError(fmt::format("cannot remove '{}': {}", f.string(), ec.message()));
+  }
+}
+
+RunDirectory::~RunDirectory() {
+  if (keep_ || existed_) return;
+  std::error_code ec;
+  if (fs::is_directory(dir_, ec) && fs::is_empty(dir_, ec)) fs::remove(dir_, ec);
+}
+
 }  // namespace roughcool::sim

@@ -42,7 +42,7 @@ std::string snapshot_provenance(const Params& p, const RunOptions& o) {
 }
 
 constexpr std::string_view ckpt_magic = "RCSIMCKP";
-constexpr std::uint32_t ckpt_version = 2;  // 2: the engine state holds each sphere's last partner
+constexpr std::uint32_t ckpt_version = 3;  // 2: each sphere's last partner; 3: the writer's tau_max
 
 using detail::get;
 using detail::put;
@@ -65,6 +65,7 @@ void checkpoint_header(std::string& payload, const Params& p, const RunOptions& 
   put<std::uint64_t>(payload, p.seed);  // exact integer copies (doubles above 2^53 would be lossy)
   put<std::uint64_t>(payload, p.stream);
   for (const auto& [name, value] : identity(p, o)) put(payload, value);
+  put(payload, o.tau_max);
   put<std::uint64_t>(payload, next_stop);
   put<std::uint64_t>(payload, rows.size());
   for (const auto& r : rows) put(payload, r);
@@ -81,6 +82,14 @@ Simulation decode_checkpoint(const std::string& path, const Params& p, const Run
     if (!(stored == value || (std::isnan(stored) && std::isnan(value))))
       throw bad(fmt::format("was written with {} = {}, not {}", name, stored, value));
   }
+  // Resuming continues or extends the run that wrote the checkpoint: a shorter one would replace its time series
+  // by fewer rows.
+  const double written_tau_max = get<double>(payload, pos);
+  if (o.tau_max < written_tau_max)
+    throw InvalidParameter("tau-max",
+                           fmt::format(">= {} (resuming the run to tau = {} in '{}')", written_tau_max,
+                                       written_tau_max, o.dir),
+                           o.tau_max);
   get<std::uint64_t>(payload, pos);  // the next stop: recomputed from the state's tau (detail::resume_stop)
   const auto n = get<std::uint64_t>(payload, pos);
   if (n > payload.size() / sizeof(Row)) throw bad("is corrupt");
@@ -151,6 +160,7 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
   detail::validate_replicas(replicas, threads);
   validate(params);
   validate(opts);
+  detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));
   std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
   std::mutex mtx;
   std::vector<SimRunResult> results = run_on_replicas<SimRunResult>(replicas, threads, [&](int k) {

@@ -28,6 +28,7 @@ double box_length_of(std::size_t N, double phi) {
 void validate(const Params& p) {
   if (p.N < 2) throw InvalidParameter("N", "an integer >= 2", static_cast<double>(p.N));
   if (p.N > (std::size_t{1} << 30)) throw InvalidParameter("N", "an integer <= 2^30", static_cast<double>(p.N));
+  detail::check_memory("N", p.N, sim_bytes_per_sphere, 1);
   // Below 1e-4 a free flight crosses hundreds of cells and a run takes hours for no new physics: the dilute
   // (Boltzmann) limit is what `roughcool dsmc` computes.
   const double pmax = max_lattice_phi(p.N);

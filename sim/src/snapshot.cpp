@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <boost/crc.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -42,6 +43,7 @@ void write_file_atomically(const std::string& path, std::initializer_list<std::s
     write_file_atomically(target.string(), parts);
     return;
   }
+  if (fs::is_directory(st)) throw InputError(fmt::format("cannot write output file '{}': it is a directory", path));
   if (fs::exists(st) && !fs::is_regular_file(st)) {
     // A device, FIFO or socket (-o /dev/stdout, a named pipe): write into it; a rename would replace the node.
     std::ofstream out(path, std::ios::binary);
@@ -64,8 +66,10 @@ void write_file_atomically(const std::string& path, std::initializer_list<std::s
 }
 
 std::string read_file(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(fmt::format("cannot read {} '{}': it is a directory", what, path));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("cannot read {} '{}'", what, path));
+  if (!in) throw InputError(fmt::format("cannot read {} '{}': {}", what, path, std::strerror(errno)));
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(fmt::format("cannot read {} '{}'", what, path));
   return s;

@@ -25,14 +25,21 @@ struct DsmcParams {
   std::size_t N = 20000;      ///< simulated particles, >= 2
   Material material;
   Cohesion cohesion;          ///< kappa in units of sqrt(T_tr(0))^(6/5); converted with the scale at every rescale
-  double R0 = 0.0;            ///< initial T_rot / T_tr(0) (Maxwellian angular velocities), >= 0
+  double R0 = 0.0;            ///< initial T_rot / T_tr(0) (Maxwellian angular velocities), in [0, dsmc_max_R0]
   double epoch = 1.0;         ///< collisions per particle between rescalings (and exact majorant recomputations)
   std::uint64_t seed = 1;     ///< RandomStream(seed, stream)
   std::uint64_t stream = 0;   ///< replica id
 };
 
-/// Throws InvalidParameter for the first parameter out of range.
+/// Throws InvalidParameter for the first parameter out of range (N also when it does not fit in the machine's
+/// memory at dsmc_bytes_per_particle).
 void validate(const DsmcParams& p);
+
+/// Memory a run needs per particle, at most: velocities and spins (48 bytes) and the snapshot buffers.
+inline constexpr double dsmc_bytes_per_particle = 150;
+/// Largest R0 = T_rot(0)/T_tr(0): the first collisions heat the translation to about R0, and the collisions per
+/// unit tau grow like sqrt(R0) (R0 = 1e6: a thousand times those of R0 = 0).
+inline constexpr double dsmc_max_R0 = 1e6;
 
 /// Pair rate constant C of the kernel C max(0, -v12.n) (n uniform on the sphere), in units of tau:
 /// C = 3 sqrt(pi) / (4 (N - 1)), so that each particle collides (3/4) sqrt(T) times per unit tau (docs/dsmc.md).

@@ -44,8 +44,36 @@ struct SeriesOptions {
   std::string dir;                    ///< directory for snapshots (and checkpoints); "" = write nothing
 };
 
-/// Throws InvalidParameter for bad options.
+/// Throws InvalidParameter for bad options (tau_first must not exceed tau_max).
 void validate(const SeriesOptions& o);
+
+/// Most replicas of one run: more would take as long as that many runs; larger statistics want larger N.
+inline constexpr int max_replicas = 10000;
+
+/// How a run uses its output directory (docs/sim.md, "Output directories").
+enum class DirectoryUse {
+  fresh,    ///< refuse a directory holding another run's files
+  replace,  ///< remove another run's files first
+  resume,   ///< continue the run whose checkpoint is there
+};
+
+/// Guards a run's output directory. Construction checks it for `use` (InputError for `fresh` when it holds another
+/// run's files: checkpoint.bin, timeseries.csv, series.csv, snapshot_*.bin or replica_* directories; with
+/// `replace` they are removed first). The caller then creates it. If the run fails (the guard is destroyed
+/// without keep()), a directory that did not exist before and is still empty is removed again.
+class RunDirectory {
+ public:
+  RunDirectory(std::string dir, DirectoryUse use);
+  ~RunDirectory();
+  RunDirectory(const RunDirectory&) = delete;
+  RunDirectory& operator=(const RunDirectory&) = delete;
+  /// The run succeeded (or left files worth keeping): the directory stays.
+  void keep() noexcept { keep_ = true; }
+
+ private:
+  std::string dir_;
+  bool existed_ = false, keep_ = false;
+};
 
 /// The time-series grid for tau_max (the grid points below tau_max do not depend on tau_max, so series of
 /// different lengths agree where they overlap).
@@ -96,7 +124,10 @@ concept RunEngine = requires(E& e, const E& c, double tau) {
 
 /// An engine whose state at a synchronisation point can be saved (appended to a string) and restored.
 template <class E>
-concept CheckpointableEngine = RunEngine<E> && requires(const E& c, std::string& out) { c.save_state(out); };
+concept CheckpointableEngine = RunEngine<E> && requires(const E& c, std::string& out) {
+  c.save_state(out);
+  { c.at_sync_point() } -> std::same_as<bool>;
+};
 
 /// Mean and standard error over all replicas at each grid point: tau, T, T_se, R, R_se, cpp, cpp_se. Only the
 /// grid points every replica reached (all of them unless one stopped early), so each mean is over the same M.
@@ -128,8 +159,15 @@ std::size_t resume_stop(const std::vector<StopPoint>& stops, double tau, std::si
 void for_each_replica(int replicas, int threads, const std::function<void(int)>& job);
 /// dir/replica_kkk, created; InputError if it cannot be.
 std::string make_replica_dir(const std::string& dir, int k);
-/// InvalidParameter unless replicas >= 1 and threads >= 0.
+/// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
 void validate_replicas(int replicas, int threads);
+/// Memory of the machine in bytes (0 if unknown).
+double physical_memory_bytes();
+/// InvalidParameter naming `name` (a count, at `count`) unless `concurrent` runs of `count` objects of about
+/// `bytes_each` bytes fit in the machine's memory: refused up front rather than ending in an allocation failure.
+void check_memory(const char* name, std::size_t count, double bytes_each, int concurrent);
+/// How many replicas run at once on `threads` threads (0 = all cores).
+int concurrent_replicas(int replicas, int threads);
 
 /// Checkpoint files: 8-byte magic, uint32 version, uint32 0, uint64 payload size, payload, CRC-32 of the payload.
 /// Written atomically without a framed copy of the payload.
@@ -169,6 +207,16 @@ class Checkpointer {
       if (plan_->written) plan_->written(rows);
     }
   }
+  /// The state at the start of the run, kept to be written at its end if no later one is: a run shorter than
+  /// its first synchronisation point still leaves a checkpoint.
+  template <class Save>
+  void hold(std::size_t next_stop, const std::vector<Row>& rows, Save&& save) {
+    if (!plan_) return;
+    payload_.clear();
+    plan_->header(payload_, next_stop, rows);
+    save(payload_);
+    pending_ = true;
+  }
   /// At the end of a complete run.
   void finish() {
     if (plan_ && pending_) write();
@@ -197,6 +245,9 @@ RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& pro
   res.rows = std::move(rows);
   res.rows.reserve(stops.size());
   detail::Checkpointer checkpointer(ckpt);
+  if constexpr (CheckpointableEngine<E>)
+    if (engine.at_sync_point())
+      checkpointer.hold(first_stop, res.rows, [&engine](std::string& out) { engine.save_state(out); });
   try {
     for (std::size_t k = first_stop; k < stops.size(); ++k) {
       const detail::StopPoint& sp = stops[k];
@@ -234,7 +285,7 @@ RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& pro
   return res;
 }
 
-/// Runs job(k) -> Result for replicas k = 0..M-1 on `threads` threads (0 = all cores); results in replica order,
+/// Runs job(k) -> Result for replicas k = 0..M-1 (M <= max_replicas) on `threads` threads (0 = all cores); results in replica order,
 /// so they do not depend on the thread count. The first exception in replica order is rethrown after all ended.
 template <class Result, class Job>
 std::vector<Result> run_on_replicas(int replicas, int threads, Job&& job) {

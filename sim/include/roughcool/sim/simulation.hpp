@@ -40,8 +40,13 @@ struct Params {
   QueueKind queue = QueueKind::calendar;
 };
 
-/// Throws InvalidParameter for the first parameter out of range (including boxes too small or too dense).
+/// Throws InvalidParameter for the first parameter out of range (including boxes too small or too dense, and N
+/// too large for the machine's memory at sim_bytes_per_sphere).
 void validate(const Params& p);
+
+/// Memory a run needs per sphere, at most: the state (about 210 bytes), the buffers of a checkpoint and a
+/// snapshot, and the transient arrays of re-sorting.
+inline constexpr double sim_bytes_per_sphere = 400;
 
 /// Smallest volume fraction the engine accepts: below it use the DSMC engine (dsmc.hpp), the Boltzmann limit.
 inline constexpr double min_phi = 1e-4;
