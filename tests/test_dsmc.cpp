@@ -248,7 +248,7 @@ TEST_CASE("cohesion: the kappa conversion with the scale makes rescaling invisib
 
 TEST_CASE("snapshots are written in the sim/snapshot.hpp format and read back") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "roughcool_test_dsmc_snapshots";
+  const fs::path dir = fs::current_path() / "roughcool_test_dsmc_snapshots";
   fs::remove_all(dir);
   fs::create_directories(dir);
   DsmcParams p;

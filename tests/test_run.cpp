@@ -25,7 +25,7 @@ Params small() {
   return p;
 }
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("roughcool_test_run_" + name);
+  const fs::path d = fs::current_path() / ("roughcool_test_run_" + name);  // the build tree: tests run there
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
