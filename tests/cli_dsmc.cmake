@@ -53,7 +53,7 @@ endif()
 # above theirs; and a first grid point after the end, which used to be accepted.
 run_bad("N beyond memory" --N 1e9 --tau-max 1 --out ${WORK}/bad)
 run_bad("R0 above the limit" --R0 1e300 --tau-max 1 --out ${WORK}/bad)
-run_bad("replicas above the limit" --N 200 --replicas 1e8 --tau-max 1 --out ${WORK}/bad)
+run_bad("replicas above the limit" --N 200 --replicas 100000000 --tau-max 1 --out ${WORK}/bad)
 run_bad("tau-first after tau-max" --tau-first 100 --tau-max 1 --out ${WORK}/bad)
 if(EXISTS ${WORK}/bad)
   message(FATAL_ERROR "a refused run left its output directory behind")

@@ -152,7 +152,7 @@ endif()
 # Limits checked before any work: N beyond the machine's memory used to end in bad_alloc, 1e8 replicas ran
 # for ever. Neither leaves a directory behind.
 run_bad("N beyond memory" --N 1e9 --tau-max 1 --out ${WORK}/huge_N)
-run_bad("replicas beyond the limit" --N 500 --replicas 1e8 --tau-max 1 --out ${WORK}/huge_replicas)
+run_bad("replicas beyond the limit" --N 500 --replicas 100000000 --tau-max 1 --out ${WORK}/huge_replicas)
 run_bad("tau-first beyond tau-max" --tau-first 100 --tau-max 1 --out ${WORK}/bad)
 if(EXISTS ${WORK}/huge_N OR EXISTS ${WORK}/huge_replicas)
   message(FATAL_ERROR "a refused run left its output directory behind")

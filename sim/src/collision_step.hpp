@@ -16,8 +16,8 @@ namespace roughcool::sim::detail {
 class CollisionStep {
  public:
   explicit CollisionStep(const Params& p)
-      : material_(p.material), cohesion_(p.cohesion), tc_(p.tc),
-        elastic_(CollisionRule::elastic_smooth(p.material.q)), rule_(elastic_) {
+      : elastic_(CollisionRule::elastic_smooth(p.material.q)), rule_(elastic_), tc_(p.tc), material_(p.material),
+        cohesion_(p.cohesion) {
     if (tc_ > 0) tau_last_.assign(p.N, -inf);
   }
 
@@ -59,12 +59,12 @@ class CollisionStep {
   std::size_t memory_bytes() const { return tau_last_.capacity() * 8; }
 
  private:
-  Material material_;
-  Cohesion cohesion_;
-  double tc_ = 0;
-  CollisionRule elastic_, rule_;
+  CollisionRule elastic_, rule_;  // hot: read by every collision
   std::vector<double> tau_last_;
   std::uint64_t tc_elastic_ = 0;
+  double tc_ = 0;
+  Material material_;
+  Cohesion cohesion_;
 };
 
 }  // namespace roughcool::sim::detail

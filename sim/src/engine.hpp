@@ -180,17 +180,19 @@ class Engine {
   void rescale(double s);
   void check_epoch_energy();
 
+  // The rule and the scalars a collision updates first, next to each other (one or two cache lines), then the
+  // components with the per-sphere arrays.
   Params p_;
-  ParticleState s_;
-  CellGrid grid_;
-  Predictor predictor_;
   CollisionStep step_;
-  EventQueue queue_;
   double nu_ = 1, inertia_ = 0.1;
   std::uint64_t epoch_len_ = 1, epoch_collisions_ = 0, collisions_ = 0;
   double tphys0_ = 0, S_ = 1;
   double E_ref_ = 0, E_book_ = 0, T_tr_epoch_ = 1, last_energy_error_ = 0;
   bool switched_ = false, at_sync_ = true;
+  ParticleState s_;
+  CellGrid grid_;
+  Predictor predictor_;
+  EventQueue queue_;
   std::uint64_t stats_stale_ = 0, stats_cross_ = 0;
 };
 
