@@ -260,7 +260,7 @@ void Engine::rebuild() {
   // Insert in reverse index order so every cell list runs in increasing index order.
   for (std::size_t k = N; k-- > 0;) grid_.insert(s_, static_cast<std::int32_t>(k), s_.slot[k].cc);
   for (std::size_t i = 0; i < N; ++i) {
-    set_collision(static_cast<std::int32_t>(i), predictor_.full(s_, grid_, static_cast<std::int32_t>(i)));
+    predict_full(static_cast<std::int32_t>(i));
     set_crossings(static_cast<std::int32_t>(i));
   }
   // Bucket width: about 1.5 events per bucket near "now" (event density ~ N / mean lead time); measured

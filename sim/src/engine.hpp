@@ -60,16 +60,16 @@ class Engine {
         __builtin_prefetch(&s_.w[j]);
         if (s_.body[j].count != sl.pcount) {  // stale: j collided since the prediction
           ++stats_stale_;
-          set_collision(i, predictor_.full(s_, grid_, i));
+          predict_full(i);
           schedule(i);
           continue;
         }
         collide(i, j);
         ++done;
         Predictor::prefetch_neighbourhood(s_, grid_, j);  // its list heads arrive while i searches
-        set_collision(i, predictor_.full(s_, grid_, i));
+        predict_full(i);
         set_crossings(i);
-        set_collision(j, predictor_.full(s_, grid_, j));
+        predict_full(j);
         set_crossings(j);
         schedule(i);
         schedule(j);
@@ -118,6 +118,12 @@ class Engine {
   double temperature_tr_sim() const;
 
   // ---------------------------------------------------------------- applying events (mutating)
+  // The searches, out of line (the event loop stays small) with state and grid at fixed offsets of `this`.
+  [[gnu::noinline]] void predict_full(std::int32_t i) { set_collision(i, predictor_.full(s_, grid_, i)); }
+  // After a crossing; out of line, so that the crossing itself inlines into the event loop.
+  [[gnu::noinline]] void predict_slab(std::int32_t i, int d, int dir) {
+    set_collision(i, predictor_.slab(s_, grid_, i, d, dir));
+  }
   void set_collision(std::int32_t i, Prediction pr) {
     Slot& sl = s_.slot[i];
     sl.coll_t = pr.partner >= 0 ? s_.t_now + pr.dt : inf;
@@ -164,9 +170,9 @@ class Engine {
     grid_.remove(s_, i);
     grid_.insert(s_, i, sl.cc);
     if (sl.partner >= 0 && s_.body[sl.partner].count != sl.pcount)
-      set_collision(i, predictor_.full(s_, grid_, i));
+      predict_full(i);
     else
-      set_collision(i, predictor_.slab(s_, grid_, i, d, dir, {sl.coll_t - s_.t_now, sl.partner}));
+      predict_slab(i, d, dir);
     sl.xt[d] = s_.t_now + grid_.cw / std::abs(b.v[d]);  // the next face in d is one cell width away
     schedule(i);
   }

@@ -42,8 +42,9 @@ class Predictor {
     return xt;
   }
 
-  /// Best collision of i with any sphere of the 27 cells around it.
-  Prediction full(const ParticleState& s, const CellGrid& g, std::int32_t i) {
+  /// Best collision of i with any sphere of the 27 cells around it. (Inlined into the engine's one out-of-line
+  /// caller, where state and grid are at fixed offsets: passing them to an out-of-line search costs registers.)
+  [[gnu::always_inline]] Prediction full(const ParticleState& s, const CellGrid& g, std::int32_t i) {
     const std::int16_t* cc = s.slot[i].cc;
     const Probe a = probe(s, i);
     Prediction best{inf, -1};
@@ -74,11 +75,12 @@ class Predictor {
     return best;
   }
 
-  /// After a crossing in dimension d, direction dir: only the slab of 9 cells ahead is new; `best` is the
-  /// still valid prediction from before. Out of line, so that the crossing itself inlines into the event loop.
-  [[gnu::noinline]] Prediction slab(const ParticleState& s, const CellGrid& g, std::int32_t i, int d, int dir, Prediction best) {
+  /// After a crossing in dimension d, direction dir: only the slab of 9 cells ahead is new; i's stored collision
+  /// is still valid and competes.
+  [[gnu::always_inline]] Prediction slab(const ParticleState& s, const CellGrid& g, std::int32_t i, int d, int dir) {
     const Slot& sl = s.slot[i];
     const Probe a = probe(s, i);
+    Prediction best{sl.coll_t - s.t_now, sl.partner};
     const int p = CellGrid::slab_dims[d][0], q = CellGrid::slab_dims[d][1];
     const int ahead = sl.cc[d] + dir;
     if (ahead >= 0 && ahead < g.nc && g.interior(sl.cc[p]) && g.interior(sl.cc[q])) {
