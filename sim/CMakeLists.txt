@@ -3,8 +3,11 @@
 roughcool_add_library(sim
   SOURCES
     src/simulation.cpp
+    src/engine.cpp
+    src/engine_checkpoint.cpp
     src/snapshot.cpp
     src/run.cpp
     src/dsmc.cpp
+    src/protocol.cpp
   PUBLIC_LIBS roughcool::theory
   PRIVATE_LIBS fmt::fmt Threads::Threads)
