@@ -82,6 +82,11 @@ double AsymptoticFunction::large_x_coefficient() const {
   return e_ * Q_ * std::numbers::pi / (2.0 * c_);
 }
 
+// alpha = x^2 - 1 of Eq. (23): x > 1, so alpha > 0 (Eq. (25) is the limit alpha -> 0).
+static void check_alpha(double alpha) {
+  if (!(alpha > 0.0)) throw InvalidParameter("alpha", "(0, inf]", alpha);
+}
+
 static double check_x(double x) {
   if (!(x > 1.0) || std::isinf(x)) throw InvalidParameter("x", "(1, inf)", x);
   return (x - 1.0) * (x + 1.0);  // exact-ish: x - 1 is exact for x in (1, 2] (Sterbenz)
@@ -95,7 +100,7 @@ double AsymptoticFunction::df_dx(double x) const {
 }
 
 double AsymptoticFunction::f_alpha(double alpha) const {
-  if (!(alpha > 0.0)) throw InvalidParameter("alpha", "(0, inf]", alpha);
+  check_alpha(alpha);
   const double X2 = 1.0 + alpha;
   const double e2 = 2.0 * e_ * e_;
   const double inv_q2a = 1.0 / (q_ * q_ * alpha);
@@ -116,7 +121,7 @@ double AsymptoticFunction::f_alpha(double alpha) const {
 }
 
 double AsymptoticFunction::df_dalpha(double alpha) const {
-  if (!(alpha > 0.0)) throw InvalidParameter("alpha", "(0, inf]", alpha);
+  check_alpha(alpha);
   const double X2 = 1.0 + alpha;
   const double e2 = 2.0 * e_ * e_;
   const double qa = q_ * alpha;

@@ -177,7 +177,7 @@ Moments integrate(const Material& m, double alpha, const QuadratureOptions& opt,
 
 QuadratureRates hcs_reduced_rates_quadrature(const Material& m, double alpha, const QuadratureOptions& opt) {
   validate(m);
-  if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
+  validate_alpha(alpha);
   if (!(opt.rel_tol > 0.0)) throw InvalidParameter("rel_tol", "(0, inf)", opt.rel_tol);
   QuadratureRates r;
   const Moments mo = integrate(m, alpha, opt, r.intervals);

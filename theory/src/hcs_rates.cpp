@@ -70,9 +70,6 @@ Edge edge_at(double cot, double cot_sq, double one_a) {
   return e;
 }
 
-void check_alpha(double alpha) {
-  if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
-}
 
 }  // namespace
 
@@ -86,7 +83,7 @@ ReducedRateFunction::ReducedRateFunction(const Material& m)
 }
 
 ReducedRateTerms ReducedRateFunction::terms(double alpha) const {
-  check_alpha(alpha);
+  validate_alpha(alpha);
   const double one_a = 1.0 + alpha;
   // eta(u) = clamp(c cot(phi), eta_min, eta0), c = (1+eps) mu / (2 sqrt(1+alpha)): sticking for u < u0,
   // sliding between, floor for u > u1. 1/w0^2 = (eta0/c)^2 = cot^2(gamma0) (1+alpha).
@@ -119,6 +116,10 @@ ReducedRates ReducedRateFunction::operator()(double alpha) const {
 ReducedRateTerms hcs_reduced_rate_terms(const Material& m, double alpha) { return ReducedRateFunction(m).terms(alpha); }
 
 ReducedRates hcs_reduced_rates(const Material& m, double alpha) { return ReducedRateFunction(m)(alpha); }
+
+void validate_alpha(double alpha) {
+  if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
+}
 
 void validate_state(double T, double R) {
   if (!(T > 0.0 && T <= max_state_temperature))

@@ -18,7 +18,7 @@ double small_mu_K(const Material& m) {
 }
 
 ReducedRates small_mu_reduced_rates(const Material& m, double alpha) {
-  if (!(alpha >= 0.0) || std::isinf(alpha)) throw InvalidParameter("alpha", "[0, inf) (alpha = R/(q T))", alpha);
+  validate_alpha(alpha);
   const double K = small_mu_K(m);
   return {-0.25 * (1.0 - m.eps * m.eps), -K * m.q * alpha / std::sqrt(1.0 + alpha)};
 }

@@ -62,6 +62,9 @@ class ReducedRateFunction {
   double e0_, emin_, cot0_, cot0_sq_, cotmin_, cotmin_sq_, normal_;
 };
 
+/// Throws InvalidParameter unless alpha = R/(qT) is in [0, inf): the one check of every reduced-rate function.
+void validate_alpha(double alpha);
+
 /// Largest T and R of a state: dT/dtau = T^{3/2} a_T must be a finite double (1e200^{3/2} = 1e300). The reduced
 /// rates and the logarithmic forms hold beyond; ask for those (hcs_reduced_rates) there.
 inline constexpr double max_state_temperature = 1e200;
