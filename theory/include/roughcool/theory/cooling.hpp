@@ -53,7 +53,8 @@ double model_error_bound(CoolingModel model, const Material& m, double T0, doubl
 /// Largest R0/T0 cool() accepts: above it the heating of T by a rotational reservoir R0 >> T0 happens within
 /// less than one rounding step of ln tau.
 inline constexpr double max_initial_ratio = 1e30;
-/// Most output times of one cool() or log_spaced() call (about a second of work and 24 MB of points).
+/// Most output times of one cool() or log_spaced() call: 1e6 points are 24 MB, and `roughcool cool` takes a few
+/// seconds to write them.
 inline constexpr std::size_t max_output_times = 1'000'000;
 
 /// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
