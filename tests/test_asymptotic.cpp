@@ -13,20 +13,14 @@
 
 #include "mp_reference.hpp"
 #include "roughcool/theory/error.hpp"
+#include "fixtures.hpp"
 #include "roughcool/theory/phase_boundary.hpp"  // mu2, Eq. (27)
 
 using namespace roughcool;
 
 namespace {
 
-Material mat(double eps, double mu, double beta0, double q = 0.4) {
-  Material m;
-  m.eps = eps;
-  m.mu = mu;
-  m.beta0 = beta0;
-  m.q = q;
-  return m;
-}
+Material mat(double eps, double mu, double beta0, double q = 0.4) { return test::make(eps, mu, beta0, -1.0, q); }
 
 mpref::Params P(const Material& m) { return {m.eps, m.mu, m.beta0, m.q}; }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "roughcool/sim/dsmc.hpp"
+#include "fixtures.hpp"
 #include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
@@ -18,13 +19,7 @@ using namespace roughcool;
 using namespace roughcool::sim;
 
 namespace {
-Material material(double eps, double mu, double beta0) {
-  Material m;
-  m.eps = eps;
-  m.mu = mu;
-  m.beta0 = beta0;
-  return m;
-}
+Material material(double eps, double mu, double beta0) { return test::make(eps, mu, beta0); }
 SeriesOptions grid(double tau_max, int ppd = 5, double tau_first = 1.0) {
   SeriesOptions o;
   o.tau_max = tau_max;
@@ -248,9 +243,7 @@ TEST_CASE("cohesion: the kappa conversion with the scale makes rescaling invisib
 
 TEST_CASE("snapshots are written in the sim/snapshot.hpp format and read back") {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::current_path() / "roughcool_test_dsmc_snapshots";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("dsmc_snapshots");
   DsmcParams p;
   p.N = 500;
   p.material = material(0.9, 0.5, 0.5);

@@ -2,6 +2,7 @@
 // rows, snapshots, early stops, replica means against hand-computed values, checkpoint framing and the rules
 // for output directories.
 #include "roughcool/sim/protocol.hpp"
+#include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -13,13 +14,7 @@ using namespace roughcool::sim;
 namespace fs = std::filesystem;
 
 namespace {
-// Scratch space in the build tree (the tests run there).
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::current_path() / ("test_protocol_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("protocol_" + name); }
 
 // T = 1/(1 + tau)^2 (Haff's law with gamma = 1), R = T/2, one collision per unit tau; stops at a
 // "synchronisation point" every `sync` in tau, and stops early at `stop_at`.

@@ -1,6 +1,7 @@
 // The protocol driver: restart identity, replica determinism, checkpoint corruption, time grid, bad input, and
 // runs stopped by inelastic collapse (the rows before it are kept, alone and among replicas).
 #include "roughcool/sim/run.hpp"
+#include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -24,12 +25,7 @@ Params small() {
   p.seed = 42;
   return p;
 }
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::current_path() / ("roughcool_test_run_" + name);  // the build tree: tests run there
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path fresh_dir(const std::string& name) { return test::fresh_dir("run_" + name); }
 bool same_rows(const std::vector<Row>& a, const std::vector<Row>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Row)) == 0;
 }

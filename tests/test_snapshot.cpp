@@ -1,5 +1,6 @@
 // Snapshot format: round trip, provenance, reading format 1, and detection of corruption.
 #include "roughcool/sim/snapshot.hpp"
+#include "fixtures.hpp"
 
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -25,7 +26,7 @@ TEST_CASE("snapshot: round trip, magic, checksum and truncation") {
     s.v.push_back(0.1 * i);
     s.w.push_back(-0.3 * i);
   }
-  const std::string f = (std::filesystem::current_path() / "roughcool_test_snapshot.bin").string();
+  const std::string f = test::scratch_file("snapshot.bin").string();
   write_snapshot(f, s);
   CHECK(std::filesystem::file_size(f) == 96 + 48 * 5);  // the documented layout
   const Snapshot r = read_snapshot(f);
@@ -66,7 +67,7 @@ TEST_CASE("snapshot: format 2 carries the provenance and format 1 files are stil
   s.w = {-1, -2, -3, -4, -5, -6};
   add_provenance(s.provenance, "program", "test");
   add_provenance(s.provenance, "eps", "0.9");  // 23 bytes: padded to 24
-  const std::string f = (std::filesystem::current_path() / "roughcool_test_snapshot2.bin").string();
+  const std::string f = test::scratch_file("snapshot2.bin").string();
   write_snapshot(f, s);
   CHECK(std::filesystem::file_size(f) == 96 + 24 + 48 * 2);  // the documented layout
   const Snapshot r = read_snapshot(f);
