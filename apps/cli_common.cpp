@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "roughcool/theory/error.hpp"
 
@@ -36,11 +38,11 @@ Material MaterialOptions::get() const {
 }
 
 void OutputOptions::add_to(CLI::App& cmd, bool table) {
-  cmd.add_flag("--json", json, "print one JSON object on stdout (parameters, method, version and results)");
+  cmd.add_flag("--json", json,
+               table ? "write the table as one JSON object (parameters, method, version, columns, rows) instead of CSV "
+                       "with '#' metadata lines"
+                     : "print one JSON object on stdout (parameters, method, version and results)");
   if (table) {
-    cmd.add_option("--format", format, "table format: csv (metadata as leading '#' lines) or json")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Format>{{"csv", Format::csv}, {"json", Format::json}},
-                                            CLI::ignore_case));
     cmd.add_option("-o,--out", out_file,
                    "write the table to FILE instead of stdout (atomically: temporary file and rename; through a "
                    "symbolic link its target; into a device or FIFO directly)");
@@ -83,6 +85,36 @@ void require_increasing(const std::string& name, const std::vector<double>& valu
     if (i > 0 && !(values[i] > values[i - 1]))
       throw InvalidParameter(name, "strictly increasing values", values[i]);
   }
+}
+
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator not_empty(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "an empty value is not allowed (it is not zero): give a value" : std::string();
+      },
+      "");
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    refuse_empty_values(*sub);
+    for (CLI::Option* opt : sub->get_options())
+      if (opt->get_type_size_min() > 0) opt->transform(not_empty);  // a transform runs before the other checks
+  }
+}
+
+std::string message_with_flag(const InvalidParameter& e, const CLI::App* command) {
+  const std::string what = e.what();
+  if (command == nullptr) return what;
+  // Library names that are not the flag's name with '_' written as '-'.
+  static const std::map<std::string, std::string> renamed{
+      {"t_c", "tc"}, {"fixed_step", "rk4-step"}, {"histogram_bins", "bins"}};
+  const auto it = renamed.find(e.name());
+  std::string flag = it != renamed.end() ? it->second : e.name();
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  flag = "--" + flag;
+  bool has_flag = false;
+  for (const CLI::Option* opt : command->get_options())
+    if (opt->check_name(flag)) has_flag = true;
+  // The form of CLI11's own errors: "--flag: message".
+  return has_flag ? flag + ": " + what : what;
 }
 
 void prepare_output_directory(const std::string& dir) {

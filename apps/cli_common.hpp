@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool::app {
@@ -16,15 +17,11 @@ struct MaterialOptions {
   Material get() const;
 };
 
-/// Output format of numeric subcommands.
-enum class Format { csv, json };
-
+/// --json and -o/--out FILE (with `table`): where the result goes and in which form.
 struct OutputOptions {
-  Format format = Format::csv;
-  bool json = false;      ///< --json: one JSON object on stdout
-  std::string out_file;   ///< -o/--out FILE: write the table there instead of stdout
+  bool json = false;      ///< --json: one JSON object instead of CSV (or text)
+  std::string out_file;   ///< -o/--out FILE: write there instead of stdout
   void add_to(CLI::App& cmd, bool table = true);
-  Format effective() const { return json ? Format::json : format; }
 };
 
 /// Checks a double is finite (NaN and inf are rejected) and inside [lo, hi]; throws InvalidParameter otherwise.
@@ -37,6 +34,12 @@ CLI::Validator count_in_range(const std::string& name, double lo, double hi = 10
 CLI::Validator seed_value(const std::string& name);
 /// Strictly increasing, finite list.
 void require_increasing(const std::string& name, const std::vector<double>& values);
+/// Every option that takes a value refuses an empty one ("--eps ''" would otherwise read as 0, "-o ''" as stdout).
+/// Call once after all subcommands are set up.
+void refuse_empty_values(CLI::App& app);
+/// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
+/// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
+std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);
 /// Creates `dir` if needed and checks that a file can be written there; InputError otherwise.
 void prepare_output_directory(const std::string& dir);
 

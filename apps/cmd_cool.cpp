@@ -83,7 +83,7 @@ void run_cool(const CoolArgs& a) {
   Table t;
   t.columns = {"tau", "T", "R", "R_over_T"};
   for (const auto& p : r.points) t.rows.push_back({p.tau, p.T, p.R, p.R / p.T});
-  write_table(meta, t, a.output.effective() == Format::json, a.output.out_file);
+  write_table(meta, t, a.output.json, a.output.out_file);
   if (!a.output.out_file.empty()) {
     const auto& last = r.points.back();
     std::cerr << fmt::format(
@@ -104,10 +104,13 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
   args->material.add_to(*c);
   c->add_option("--T0", args->T0, "initial translational temperature T(0) (units of T_tr(0)), > 0")->capture_default_str();
   c->add_option("--R0", args->R0, "initial rotational temperature R(0) = T_rot(0)/T_tr(0), >= 0")->capture_default_str();
-  c->add_option("--tau", args->tau, "output times, comma separated, strictly increasing, >= 0")->delimiter(',');
-  c->add_option("--tau-max", args->tau_max, "last output time when --tau is not given")->capture_default_str();
-  c->add_option("--tau-min", args->tau_min, "first output time of the log-spaced grid")->capture_default_str();
-  c->add_option("--points", args->points, "number of log-spaced output times")->capture_default_str();
+  auto* tau = c->add_option("--tau", args->tau, "output times, comma separated, strictly increasing, >= 0 (instead of "
+                                                "the log-spaced grid of --tau-min, --tau-max, --points)")
+                  ->delimiter(',');
+  // The explicit times and the grid are two ways of giving the same thing: both at once is refused.
+  tau->excludes(c->add_option("--tau-max", args->tau_max, "last output time of the log-spaced grid")->capture_default_str());
+  tau->excludes(c->add_option("--tau-min", args->tau_min, "first output time of the log-spaced grid")->capture_default_str());
+  tau->excludes(c->add_option("--points", args->points, "number of log-spaced output times")->capture_default_str());
   c->add_option("--method", args->method_name, "integrator: cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf, rk4")
       ->capture_default_str();
   c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R")->capture_default_str();

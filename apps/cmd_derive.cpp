@@ -27,6 +27,7 @@ void run_derive(const DeriveArgs& a) {
   meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
   int failed = 0;
   for (const auto& s : steps) failed += s.passed ? 0 : 1;
+  std::string text;
   if (a.output.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     for (const auto& s : steps)
@@ -34,25 +35,22 @@ void run_derive(const DeriveArgs& a) {
                    {"value_a", json_number(s.value_a)}, {"value_b", json_number(s.value_b)},
                    {"discrepancy", json_number(s.discrepancy)}, {"tolerance", s.tolerance}, {"why", s.why},
                    {"passed", s.passed}});
-    print_json(meta, {{"steps", j}, {"failed", failed}});
+    text = json_text(meta, {{"steps", j}, {"failed", failed}});
   } else {
-    std::string md = fmt::format("# The HCS derivation, checked step by step (eps = {}, mu = {}, beta0 = {}, q = {})\n\n",
-                                 m.eps, m.mu, m.beta0, m.q);
-    md += "| eq. | claim | route A | route B | A | B | discrepancy | tolerance | ok |\n|---|---|---|---|---|---|---|---|---|\n";
+    text = fmt::format("# The HCS derivation, checked step by step (eps = {}, mu = {}, beta0 = {}, q = {})\n\n",
+                       m.eps, m.mu, m.beta0, m.q);
+    text += "| eq. | claim | route A | route B | A | B | discrepancy | tolerance | ok |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& s : steps)
-      md += fmt::format("| {} | {} | {} | {} | {:.10g} | {:.10g} | {:.2e} | {:.1e} ({}) | {} |\n", s.equations, s.claim,
-                        s.route_a, s.route_b, s.value_a, s.value_b, s.discrepancy, s.tolerance, s.why,
-                        s.passed ? "yes" : "**NO**");
-    md += fmt::format("\n{} of {} steps agree within their tolerance.\n", steps.size() - failed, steps.size());
+      text += fmt::format("| {} | {} | {} | {} | {:.10g} | {:.10g} | {:.2e} | {:.1e} ({}) | {} |\n", s.equations,
+                          s.claim, s.route_a, s.route_b, s.value_a, s.value_b, s.discrepancy, s.tolerance, s.why,
+                          s.passed ? "yes" : "**NO**");
+    text += fmt::format("\n{} of {} steps agree within their tolerance.\n", steps.size() - failed, steps.size());
     // What made it (the JSON form carries the same as "meta").
-    md += "\n<!-- provenance\n";
-    for (const auto& [k, v] : meta.fields.items()) md += fmt::format("{}: {}\n", k, v.is_string() ? v.get<std::string>() : v.dump());
-    md += "-->\n";
-    if (a.output.out_file.empty())
-      std::cout << md;
-    else
-      write_file_atomically(a.output.out_file, md);
+    text += "\n<!-- provenance\n";
+    for (const auto& [k, v] : meta.fields.items()) text += fmt::format("{}: {}\n", k, v.is_string() ? v.get<std::string>() : v.dump());
+    text += "-->\n";
   }
+  write_output(a.output.out_file, text);
   if (failed > 0) throw SolverFailure(fmt::format("{} derivation step(s) outside their tolerance", failed));
 }
 
@@ -69,8 +67,7 @@ const RegisterCommand reg{"derive", [](CLI::App& parent) {
       ->transform(count_in_range("samples", 1, 1e10))
       ->capture_default_str();
   c->add_option("--seed", args->options.seed, "Monte Carlo seed")->check(seed_value("seed"))->capture_default_str();
-  c->add_flag("--json", args->output.json, "one JSON object on stdout");
-  c->add_option("-o,--out", args->output.out_file, "write the Markdown table to FILE");
+  args->output.add_to(*c);
   c->callback([args] { run_derive(*args); });
 }};
 

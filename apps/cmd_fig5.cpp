@@ -57,7 +57,7 @@ static roughcool::app::RegisterCommand reg{"fig5", [](CLI::App& parent) {
       m.q = o->q;
       m.mu = mu;
       fs.emplace_back(m);
-      t.columns.push_back(fmt::format("g(mu={:.6g})", mu));
+      t.columns.push_back(fmt::format("g(mu={})", mu));
     }
     const double l0 = std::log(o->x_min - 1.0), l1 = std::log(o->x_max - 1.0);
     for (int i = 0; i < o->points; ++i) {
@@ -72,7 +72,7 @@ static roughcool::app::RegisterCommand reg{"fig5", [](CLI::App& parent) {
     for (double mu : mus) mj.push_back(app::json_number(mu));
     meta.set("eps", o->eps).set("beta0", o->beta0).set("q", o->q).set("mu", mj)
         .set("model", "g(x) = x f(x), Eq. (23)").set("method", "direct evaluation").set("seed", nullptr);
-    app::write_table(meta, t, o->out.effective() == app::Format::json, o->out.out_file);
+    app::write_table(meta, t, o->out.json, o->out.out_file);
   });
 }};
 

@@ -36,7 +36,7 @@ static roughcool::app::RegisterCommand reg{"fig6", [](CLI::App& parent) {
     using namespace roughcool;
     if (o->points < 2) throw InvalidParameter("points", ">= 2", static_cast<double>(o->points));
     app::Table t{{"eps"}, {}};
-    for (double mu : o->mu) t.columns.push_back(fmt::format("k(mu={:.6g})", mu));
+    for (double mu : o->mu) t.columns.push_back(fmt::format("k(mu={})", mu));
     for (int i = 0; i < o->points; ++i) {
       const double eps = static_cast<double>(i) / (o->points - 1);
       std::vector<double> row{eps};
@@ -62,7 +62,7 @@ static roughcool::app::RegisterCommand reg{"fig6", [](CLI::App& parent) {
         .set("missing_value", "inf = no zero: R/T grows without bound, rotational energy survives; mu = 0 gives 0 "
                               "(no spin is made from R(0) = 0)")
         .set("seed", nullptr);
-    app::write_table(meta, t, o->out.effective() == app::Format::json, o->out.out_file);
+    app::write_table(meta, t, o->out.json, o->out.out_file);
   });
 }};
 

@@ -48,7 +48,7 @@ static roughcool::app::RegisterCommand reg{"mu1", [](CLI::App& parent) {
       app::print_json(meta, r);
       return;
     }
-    std::cout << fmt::format("mu1 = {:.17g}\nx_fold = {:.17g}\nmu2 = {:.17g}\n", p.mu1, p.x_fold, p.mu2);
+    std::cout << fmt::format("mu1 = {}\nx_fold = {}\nmu2 = {}\n", p.mu1, p.x_fold, p.mu2);
   });
 }};
 

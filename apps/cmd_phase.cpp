@@ -1,5 +1,8 @@
 // roughcool phase: the phase lines mu1(eps) and mu2(eps) at fixed beta0 (Fig. 4), or mu1(beta0) at fixed eps.
+#include <fmt/format.h>
+
 #include <cmath>
+#include <string_view>
 #include <map>
 
 #include "cli_common.hpp"
@@ -43,8 +46,17 @@ static roughcool::app::RegisterCommand reg{"phase", [](CLI::App& parent) {
   c->add_option("--eps-min", o->eps_min, "smallest eps, in [0, 1]")->capture_default_str();
   c->add_option("--eps-max", o->eps_max, "largest eps, in [0, 1], > eps-min")->capture_default_str();
   o->out.add_to(*c, true);
-  c->callback([o] {
+  c->callback([o, c] {
     using namespace roughcool;
+    // Each mode has its own options; one of the other mode would be ignored.
+    const bool vary_eps = o->vary == Vary::eps;
+    for (const char* flag : {"--eps", "--beta0-min", "--beta0-max", "--beta0", "--eps-min", "--eps-max"}) {
+      const std::string_view f = flag;
+      const bool for_eps_line = f == "--beta0" || f == "--eps-min" || f == "--eps-max";
+      if (c->count(flag) > 0 && for_eps_line != vary_eps)
+        throw InputError(fmt::format("{} is used with --vary {} only, not with --vary {}", flag,
+                                     for_eps_line ? "eps" : "beta0", vary_eps ? "eps" : "beta0"));
+    }
     if (o->points < 2) throw InvalidParameter("points", ">= 2", static_cast<double>(o->points));
     auto grid = [&](double lo, double hi) {
       std::vector<double> g(o->points);
@@ -77,7 +89,7 @@ static roughcool::app::RegisterCommand reg{"phase", [](CLI::App& parent) {
         .set("tolerance", FoldOptions{}.rel_tol)
         .set("seed", nullptr)
         .set("note", "at eps = 1 mu1 = mu2 = 0 (the fold has moved to x = inf)");
-    app::write_table(meta, t, o->out.effective() == app::Format::json, o->out.out_file);
+    app::write_table(meta, t, o->out.json, o->out.out_file);
   });
 }};
 

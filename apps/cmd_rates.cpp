@@ -17,6 +17,9 @@
 namespace roughcool::app {
 namespace {
 
+// More pairs than this would run for minutes without a sign of progress.
+constexpr double max_montecarlo_samples = 1e9;
+
 enum class RateMethod { closed, quadrature, montecarlo };
 
 struct RatesArgs {
@@ -24,8 +27,8 @@ struct RatesArgs {
   OutputOptions output;
   double T = 1.0, R = 0.0;
   std::string method_name = "closed";
-  long long samples = 1'000'000;
-  long long seed = 1;
+  std::uint64_t samples = 1'000'000;
+  std::uint64_t seed = 1;
   double kappa = 0.0;
 };
 
@@ -46,10 +49,6 @@ void run_rates(const RatesArgs& a) {
   require_range("kappa", a.kappa, 0.0, 1e300, "[0, inf)");
   if (a.kappa > 0.0 && method != RateMethod::montecarlo)
     throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);
-  if (method == RateMethod::montecarlo) {
-    if (a.samples < 2) throw InvalidParameter("samples", "an integer >= 2", static_cast<double>(a.samples));
-    if (a.seed < 0) throw InvalidParameter("seed", "an integer >= 0", static_cast<double>(a.seed));
-  }
 
   const double alpha = a.R / (m.q * a.T);
   const double sqrtT = std::sqrt(a.T), t32 = a.T * sqrtT;
@@ -86,8 +85,8 @@ void run_rates(const RatesArgs& a) {
     }
     case RateMethod::montecarlo: {
       MonteCarloOptions mo;
-      mo.samples = static_cast<std::uint64_t>(a.samples);
-      mo.seed = static_cast<std::uint64_t>(a.seed);
+      mo.samples = a.samples;
+      mo.seed = a.seed;
       mo.cohesion.kappa = a.kappa;
       const MonteCarloRates r = hcs_rates_montecarlo(m, a.T, a.R, mo);
       dT = r.dT_dtau;
@@ -107,21 +106,14 @@ void run_rates(const RatesArgs& a) {
   if (!std::isfinite(aT) || !std::isfinite(aR))
     throw SolverFailure(fmt::format("rates: non-finite result a_T = {}, a_R = {}", aT, aR));
 
-  if (a.output.effective() == Format::json) {
+  if (a.output.json) {
     nlohmann::ordered_json j;
     j["dT_dtau"] = json_number(dT);
     j["dR_dtau"] = json_number(dR);
     j["dlnT_dtau"] = json_number(dlnT);
     j["reduced"] = {{"a_T", json_number(aT)}, {"a_R", json_number(aR)}};
     if (!std_error.empty()) j["std_error"] = std_error;
-    if (a.output.out_file.empty()) {
-      print_json(meta, j);
-    } else {
-      nlohmann::ordered_json all;
-      all["meta"] = meta.fields;
-      for (const auto& [k, v] : j.items()) all[k] = v;
-      write_file_atomically(a.output.out_file, all.dump() + "\n");
-    }
+    write_output(a.output.out_file, json_text(meta, j));
     return;
   }
   Table t;
@@ -149,8 +141,13 @@ const RegisterCommand reg{"rates", [](CLI::App& parent) {
                 "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
                 "(sampled pairs, with standard errors)")
       ->capture_default_str();
-  c->add_option("--samples", args->samples, "montecarlo: number of sampled colliding pairs")->capture_default_str();
+  c->add_option("--samples", args->samples,
+                fmt::format("montecarlo: number of sampled colliding pairs, at most {:g} (about a minute)",
+                            max_montecarlo_samples))
+      ->transform(count_in_range("samples", 2, max_montecarlo_samples))
+      ->capture_default_str();
   c->add_option("--seed", args->seed, "montecarlo: random seed (Philox stream (seed, 0)); recorded in the output")
+      ->check(seed_value("seed"))
       ->capture_default_str();
   c->add_option("--kappa", args->kappa,
                 "montecarlo only: cohesion strength of Eq. (31), kappa = 2 F0 Dt1/m in units of (velocity)^(6/5) "

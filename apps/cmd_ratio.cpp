@@ -52,8 +52,8 @@ static roughcool::app::RegisterCommand reg{"ratio", [](CLI::App& parent) {
     }
     for (const auto& [k, v] : meta.fields.items()) std::cout << "# " << k << ": " << v.dump() << "\n";
     std::cout << "phase: " << to_string(st.phase) << "\n";
-    for (const auto& z : st.zeros) std::cout << fmt::format("k = {:.17g}  (x0 = {:.17g}, {})\n", z.k, z.x, to_string(z.stability));
-    if (st.critical_ratio) std::cout << fmt::format("critical_ratio = {:.17g}\n", *st.critical_ratio);
+    for (const auto& z : st.zeros) std::cout << fmt::format("k = {}  (x0 = {}, {})\n", z.k, z.x, to_string(z.stability));
+    if (st.critical_ratio) std::cout << fmt::format("critical_ratio = {}\n", *st.critical_ratio);
   });
 }};
 

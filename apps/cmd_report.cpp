@@ -36,27 +36,30 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
   const auto it = scenes().find(a.scene);
   if (it == scenes().end()) throw InvalidParameter("scene", "fig2, fig3 or fig8", a.scene);
   Material m = it->second;
-  // explicit material options override the scene
-  if (cmd.count("--eps")) m.eps = a.material.m.eps;
-  if (cmd.count("--mu")) m.mu = a.material.m.mu;
-  if (cmd.count("--beta0")) m.beta0 = a.material.m.beta0;
-  if (cmd.count("--beta-min")) m.beta_min = a.material.m.beta_min;
-  if (cmd.count("--q")) m.q = a.material.m.q;
+  // Explicit material options override the scene, and the title says so: the run is no longer the paper's scene.
+  std::string changed;
+  const auto override_with = [&](const char* flag, double& field, double value) {
+    if (cmd.count(flag) == 0) return;
+    field = value;
+    changed += fmt::format("{}{} = {}", changed.empty() ? " with " : ", ", flag + 2, value);
+  };
+  override_with("--eps", m.eps, a.material.m.eps);
+  override_with("--mu", m.mu, a.material.m.mu);
+  override_with("--beta0", m.beta0, a.material.m.beta0);
+  override_with("--beta-min", m.beta_min, a.material.m.beta_min);
+  override_with("--q", m.q, a.material.m.q);
   validate(m);
   auto& c = a.config;
   c.material = m;
-  c.scene = a.scene;
+  c.scene = a.scene + changed;
   c.plots = !a.no_plots;
   if (c.out_dir.empty()) c.out_dir = "report-" + a.scene;
-  require_range("phi", c.phi, 1e-12, 0.74, "(0, 0.74)");
-  require_range("tc", c.tc, 0.0, 1e300, "[0, inf)");
-  if (c.N < 2) throw InvalidParameter("N", "an integer >= 2", double(c.N));
   compare::Report report(c);
   report.run();
   const auto& last = report.comparison().back();
   if (a.json) {
     nlohmann::ordered_json meta{{"program", "roughcool"}, {"version", roughcool::version}, {"command", "report"},
-                                {"scene", a.scene}, {"eps", m.eps}, {"mu", json_number(m.mu)}, {"beta0", m.beta0},
+                                {"scene", c.scene}, {"eps", m.eps}, {"mu", json_number(m.mu)}, {"beta0", m.beta0},
                                 {"beta_min", m.beta_min}, {"q", m.q}, {"N", c.N}, {"phi", c.phi}, {"tc", c.tc},
                                 {"tau_max", c.tau_max}, {"replicas", c.replicas}, {"seed", c.seed}};
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
@@ -76,7 +79,7 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
       "roughcool report {}: eps={} mu={} beta0={} | theory phase: {}\n"
       "  tau = {:.4g}: T sim/theory = {:.4f}, R sim/theory = {}; spin kurtosis {} (Gaussian 3), "
       "top-1% energy share {:.3g} (Maxwell {:.3g})\n  {} collisions in {:.1f} s; wrote {}/report.md\n",
-      a.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : to_string(report.asymptotic().phase), last.tau,
+      c.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : to_string(report.asymptotic().phase), last.tau,
       last.T_sim / last.T_theory,
       last.R_theory > 0 ? fmt::format("{:.4f}", last.R_sim / last.R_theory) : std::string("- (R = 0)"),
       std::isfinite(report.spin().kurtosis_component) ? fmt::format("{:.3g}", report.spin().kurtosis_component)
@@ -111,7 +114,10 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
   c->add_option("--seed", args->config.seed, "random seed of the simulations")
       ->check(seed_value("seed"))
       ->capture_default_str();
-  c->add_option("--bins", args->config.histogram_bins, "bins of the ln|omega| histogram")->capture_default_str();
+  c->add_option("--bins", args->config.histogram_bins,
+                fmt::format("bins of the ln|omega| histogram, at most {}", compare::max_histogram_bins))
+      ->transform(count_in_range("bins", 1))
+      ->capture_default_str();
   c->add_option("-o,--out", args->config.out_dir, "output directory (default report-SCENE)");
   c->add_flag("--json", args->json, "print one JSON object on stdout (parameters, version, key results) "
                                     "instead of the summary");

@@ -3,10 +3,15 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string_view>
 
+#include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/version.hpp"
@@ -16,6 +21,28 @@ std::vector<CommandEntry>& command_registry() {
   static std::vector<CommandEntry> registry;
   return registry;
 }
+
+namespace {
+
+std::string command_names(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const auto* sub : app.get_subcommands([](const CLI::App* s) { return !s->get_group().empty(); }))
+    names.push_back(sub->get_name());
+  std::sort(names.begin(), names.end());
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+/// The first word that is not an option must name a subcommand; CLI11 would say "A subcommand is required".
+void require_known_command(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return;
+  const std::string_view word = argv[1];
+  if (word.empty() || word.front() == '-') return;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == word) return;
+  throw InputError(fmt::format("unknown command '{}': the commands are {}", word, command_names(app)));
+}
+
+}  // namespace
 }  // namespace roughcool::app
 
 int main(int argc, char** argv) {
@@ -25,7 +52,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", roughcool::version);
   app.require_subcommand(1);
   for (auto& entry : app::command_registry()) entry.setup(app);
+  app::refuse_empty_values(app);
+  const CLI::App* command = nullptr;
   try {
+    app::require_known_command(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -37,7 +67,8 @@ int main(int argc, char** argv) {
     std::cerr << "roughcool: error: " << e.what() << "\n";
     return 2;
   } catch (const InvalidParameter& e) {
-    std::cerr << "roughcool: error: " << e.what() << "\n";
+    for (const auto* sub : app.get_subcommands()) command = sub;
+    std::cerr << "roughcool: error: " << app::message_with_flag(e, command) << "\n";
     return 2;
   } catch (const InputError& e) {
     std::cerr << "roughcool: error: " << e.what() << "\n";

@@ -61,15 +61,12 @@ void write_table(const Metadata& meta, const Table& table, bool as_json, const s
     for (std::size_t i = 0; i < table.columns.size(); ++i) s << (i ? "," : "") << table.columns[i];
     s << "\n";
     for (const auto& r : table.rows) {
-      for (std::size_t i = 0; i < r.size(); ++i) s << (i ? "," : "") << fmt::format("{:.17g}", r[i]);
+      for (std::size_t i = 0; i < r.size(); ++i) s << (i ? "," : "") << fmt::format("{}", r[i]);
       s << "\n";
     }
     text = s.str();
   }
-  if (file.empty())
-    write_stdout(text);
-  else
-    write_file_atomically(file, text);
+  write_output(file, text);
 }
 
 void print_table_summary(const Metadata& meta, const Table& table, const std::string& file) {
@@ -83,11 +80,20 @@ void print_table_summary(const Metadata& meta, const Table& table, const std::st
   print_json(meta, result);
 }
 
-void print_json(const Metadata& meta, const nlohmann::ordered_json& result) {
+std::string json_text(const Metadata& meta, const nlohmann::ordered_json& result) {
   nlohmann::ordered_json j;
   j["meta"] = meta.fields;
   for (const auto& [k, v] : result.items()) j[k] = v;
-  write_stdout(j.dump() + "\n");
+  return j.dump() + "\n";
+}
+
+void print_json(const Metadata& meta, const nlohmann::ordered_json& result) { write_stdout(json_text(meta, result)); }
+
+void write_output(const std::string& file, const std::string& text) {
+  if (file.empty())
+    write_stdout(text);
+  else
+    write_file_atomically(file, text);
 }
 
 void write_stdout(const std::string& text) {

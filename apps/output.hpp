@@ -29,6 +29,10 @@ struct Table {
 /// Writes a table as CSV (metadata as leading '#' lines, one header row) or as a JSON object.
 /// With a file name the text goes to FILE.tmp and is renamed into place, so nothing half-written is left.
 void write_table(const Metadata& meta, const Table& table, bool as_json, const std::string& file);
+/// One JSON object {"meta": ..., key: value ...} and a newline.
+std::string json_text(const Metadata& meta, const nlohmann::ordered_json& result);
+/// Writes text to FILE atomically, or to standard output when FILE is empty.
+void write_output(const std::string& file, const std::string& text);
 /// Prints one JSON object {"meta": ..., key: value ...} on stdout.
 void print_json(const Metadata& meta, const nlohmann::ordered_json& result);
 /// --json of the simulation commands: {"meta", "file", "columns", "final": last row} on stdout.

@@ -19,12 +19,28 @@ namespace roughcool::compare {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+sim::Params simulation_params(const ReportConfig& c) {
+  sim::Params p;
+  p.N = c.N;
+  p.phi = c.phi;
+  p.material = c.material;
+  p.tc = c.tc;
+  p.seed = c.seed;
+  return p;
+}
+
+}  // namespace
+
 Report::Report(ReportConfig config) : c_(std::move(config)) {
   validate(c_.material);
+  sim::validate(simulation_params(c_));  // before anything is written
   if (c_.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", c_.replicas);
-  if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau-max", "(0, inf)", c_.tau_max);
-  if (c_.histogram_bins < 1) throw InvalidParameter("bins", "an integer >= 1", c_.histogram_bins);
-  if (c_.out_dir.empty()) throw InvalidParameter("out", "a directory name", "''");
+  if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau_max", "(0, inf)", c_.tau_max);
+  if (!(c_.histogram_bins >= 1 && c_.histogram_bins <= max_histogram_bins))
+    throw InvalidParameter("histogram_bins", fmt::format("an integer in [1, {}]", max_histogram_bins), c_.histogram_bins);
+  if (c_.out_dir.empty()) throw InvalidParameter("out_dir", "a directory name", "''");
   std::error_code ec;
   fs::create_directories(c_.out_dir, ec);
   if (ec || !fs::is_directory(c_.out_dir)) throw InputError(fmt::format("cannot create output directory '{}'", c_.out_dir));
@@ -36,12 +52,7 @@ void Report::theory() {
 }
 
 void Report::simulate() {
-  sim::Params p;
-  p.N = c_.N;
-  p.phi = c_.phi;
-  p.material = c_.material;
-  p.tc = c_.tc;
-  p.seed = c_.seed;
+  const sim::Params p = simulation_params(c_);
   sim::RunOptions o;
   o.tau_max = c_.tau_max;
   o.snapshot_tau = {c_.tau_max};
@@ -191,7 +202,9 @@ void Report::write() const {
   write_text(dir / "spin_histogram.gp", gp_hist);
   bool plotted = false;
   if (c_.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp && gnuplot spin_histogram.gp", dir.string());
+    // gnuplot's warnings (a font it substitutes, an empty histogram) go to gnuplot.log, not to our stderr.
+    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp 2>gnuplot.log && gnuplot spin_histogram.gp 2>>gnuplot.log",
+                                        dir.string());
     plotted = std::system(cmd.c_str()) == 0;
   }
 
@@ -221,10 +234,14 @@ void Report::write() const {
                       c_.dsmc_N, c_.replicas);
   md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // With one replica there is no spread to estimate: the error column says so instead of "0".
+  const auto error_bar = [&](double se) { return c_.replicas > 1 ? fmt::format("{:.2g}", se) : std::string("-"); };
   for (const auto& r : rows_)
-    md += fmt::format("| {:.4g} | {:.5g} | {:.2g} | {:.5g} | {} | {} | {:.5g} | {:.2g} | {:.5g} | {} | {} |\n", r.tau,
-                      r.T_sim, r.T_se, r.T_theory, fmt_ratio(r.T_sim, r.T_theory), fmt_ratio(r.T_dsmc, r.T_theory),
-                      r.R_sim, r.R_se, r.R_theory, fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
+    md += fmt::format("| {:.4g} | {:.5g} | {} | {:.5g} | {} | {} | {:.5g} | {} | {:.5g} | {} | {} |\n", r.tau,
+                      r.T_sim, error_bar(r.T_se), r.T_theory, fmt_ratio(r.T_sim, r.T_theory),
+                      fmt_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
+                      fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
+  if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas, `--replicas`).\n";
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   if (!std::isfinite(spin_.kurtosis_component))
     md += "Every angular velocity is exactly 0 (mu = 0 with R(0) = 0 makes no spin), so the spin statistics are "

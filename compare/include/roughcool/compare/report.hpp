@@ -13,6 +13,9 @@
 
 namespace roughcool::compare {
 
+/// Bins of the ln|omega| histogram at the most (more would only be empty bins: the pooled snapshots hold ~1e5 spins).
+inline constexpr int max_histogram_bins = 10000;
+
 struct ReportConfig {
   std::string scene = "fig2";   ///< label used in titles and file names
   Material material{0.9, 0.5, 0.5, -1.0, 0.4};
@@ -24,7 +27,7 @@ struct ReportConfig {
   std::size_t dsmc_N = 20000;   ///< particles per DSMC replica (homogeneous Boltzmann-Enskog); 0 = no DSMC
   int threads = 0;              ///< 0 = all cores
   std::uint64_t seed = 1;
-  int histogram_bins = 40;
+  int histogram_bins = 40;     ///< in [1, max_histogram_bins]
   std::string out_dir;          ///< where everything is written (created)
   bool plots = true;            ///< run gnuplot (if installed) on the written scripts
 };

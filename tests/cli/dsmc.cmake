@@ -1,0 +1,15 @@
+# CLI tests of `roughcool dsmc`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# roughcool dsmc: bad input is one line and exit code 2.
+roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_tau_max_0 2 "tau-max = 0 is out of range" dsmc --tau-max 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_replicas_0 2 "replicas = 0 is out of range" dsmc --replicas 0 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_eps_range 2 "eps = 1.5 is out of range" dsmc --eps 1.5 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_R0_negative 2 "R0 = -1 is out of range" dsmc --R0 -1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_cohesion_negative 2 "cohesion = -1 is out of range" dsmc --cohesion -1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_unwritable 2 "output directory" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)
+roughcool_cli_test(dsmc_json 0 "\"final\":\\[" dsmc --N 200 --tau-max 1 --json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_json)
+roughcool_cli_test(dsmc_tau_max_huge 2 "tau-max = 1e\\+19 is out of range" dsmc --tau-max 1e19 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_huge)
+# An empty value was read as 0 (exit 0): it must be refused, naming the option.
+roughcool_cli_test(dsmc_empty_eps_refused 2 "--eps: an empty value is not allowed" dsmc --eps <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_empty_mu_refused 2 "--mu: an empty value is not allowed" dsmc --mu <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_empty_beta0_refused 2 "--beta0: an empty value is not allowed" dsmc --beta0 <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)

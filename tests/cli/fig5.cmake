@@ -1,0 +1,10 @@
+# CLI tests of `roughcool fig5`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+roughcool_cli_test(phase_fig5_x_min_1 2 "error:" fig5 --x-min 1)
+add_test(NAME "cli: fig5" COMMAND roughcool fig5 --points 5)
+set_tests_properties("cli: fig5" PROPERTIES PASS_REGULAR_EXPRESSION "x,g\\(mu=" FAIL_REGULAR_EXPRESSION "nan")
+roughcool_cli_test(phase_fig5_eps_1_default_mu 2 "error:" fig5 --eps 1)
+roughcool_cli_test(fig5_points_huge 2 "points = 1e8 is out of range" fig5 --points 1e8)
+# An empty value was read as 0 (exit 0): it must be refused, naming the option.
+roughcool_cli_test(fig5_empty_mu_refused 2 "--mu: an empty value is not allowed" fig5 --mu <empty>)
+# The column headers rounded mu to 6 digits (two mu could share a header): mu as given.
+roughcool_cli_test(fig5_header_mu_not_rounded 0 "^x,g\\(mu=0\\.1234567891\\),g\\(mu=0\\.1234567892\\)$" fig5 --mu 0.1234567891,0.1234567892 --points 2)

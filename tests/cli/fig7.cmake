@@ -1,0 +1,6 @@
+# CLI tests of `roughcool fig7`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+roughcool_cli_test(fig7_runs 0 "^mu,tau,T,R" fig7 --points 3 --mu-list 0.1,inf)
+roughcool_cli_test(fig7_empty_range 2 "tau-min" fig7 --tau-min 10 --tau-max 1)
+roughcool_cli_test(fig7_no_single_mu 2 "--mu" fig7 --mu 0.5)
+# An empty value was read as 0 (exit 0): it must be refused, naming the option.
+roughcool_cli_test(fig7_empty_mu_list_refused 2 "--mu-list: an empty value is not allowed" fig7 --mu-list <empty>)

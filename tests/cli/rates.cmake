@@ -1,0 +1,29 @@
+# CLI tests of `roughcool rates`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# roughcool rates: the three methods run and print what they promise; bad input is one line and exit code 2.
+roughcool_cli_test(rates_json 0 "\"dT_dtau\":.*\"dR_dtau\":.*\"dlnT_dtau\":.*\"reduced\":\\{\"a_T\":" rates --json)
+roughcool_cli_test(rates_haff 0 "\"a_T\":-0\\.25,\"a_R\":0\\.0" rates --mu 0 --eps 0 --R 3 --json)
+roughcool_cli_test(rates_csv 0 "^T,R,alpha,dT_dtau,dR_dtau,dlnT_dtau,a_T,a_R$" rates --R 0.4)
+roughcool_cli_test(rates_quadrature 0 "\"method\":\"quadrature\".*\"error_estimate\"" rates --method quadrature --beta-min 0 --json)
+roughcool_cli_test(rates_montecarlo 0 "\"seed\":7.*\"std_error\":\\{\"dT_dtau\":" rates --method montecarlo --samples 1000 --seed 7 --json)
+# sqrt(1e-300) a_T = 1e-150 * (-0.199): finite although T^{3/2} underflows
+roughcool_cli_test(rates_tiny_T 0 "\"dlnT_dtau\":-1\\.[0-9]+e-151" rates --T 1e-300 --json)
+roughcool_cli_test(rates_T_zero 2 "T = 0 is out of range: allowed \\(0, inf\\)" rates --T 0)
+roughcool_cli_test(rates_T_negative 2 "T = -1 is out of range" rates --T -1)
+roughcool_cli_test(rates_T_nan 2 "T = nan is out of range" rates --T nan)
+roughcool_cli_test(rates_R_negative 2 "R = -0.5 is out of range: allowed \\[0, inf\\)" rates --R -0.5)
+roughcool_cli_test(rates_R_nan 2 "R = nan is out of range" rates --R nan)
+roughcool_cli_test(rates_unknown_method 2 "method = simpson is out of range: allowed closed, quadrature or montecarlo" rates --method simpson)
+roughcool_cli_test(rates_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" rates --eps 1.5)
+roughcool_cli_test(rates_kappa_needs_montecarlo 2 "kappa = 1 is out of range" rates --kappa 1)
+roughcool_cli_test(rates_samples_range 2 "samples = 1 is out of range" rates --method montecarlo --samples 1)
+# The commands shown in docs/rates.md, exactly as written there.
+roughcool_cli_test(docs_rates_closed 0 "\"method\":\"closed\"" rates --R 0.4 --method closed --json)
+roughcool_cli_test(docs_rates_quadrature 0 "\"method\":\"quadrature\"" rates --R 0.4 --method quadrature --json)
+roughcool_cli_test(docs_rates_montecarlo 0 "\"samples\":1000000,\"seed\":7" rates --R 0.4 --method montecarlo --samples 1000000 --seed 7 --json)
+# An empty value was read as 0 (exit 0): it must be refused, naming the option.
+roughcool_cli_test(rates_empty_eps_refused 2 "--eps: an empty value is not allowed" rates --eps <empty>)
+roughcool_cli_test(rates_empty_mu_refused 2 "--mu: an empty value is not allowed" rates --mu <empty>)
+roughcool_cli_test(rates_empty_beta0_refused 2 "--beta0: an empty value is not allowed" rates --beta0 <empty>)
+roughcool_cli_test(rates_empty_seed_refused 2 "--seed: an empty value is not allowed" rates --method montecarlo --seed <empty>)
+# --samples 1e12 ran for hours: refused above the documented limit.
+roughcool_cli_test(rates_samples_above_limit_refused 2 "samples = 1e12 is out of range: allowed an integer in \\[2, 1e\\+09\\]" rates --method montecarlo --samples 1e12)

@@ -1,0 +1,4 @@
+# CLI tests of `roughcool sim`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+roughcool_cli_test(sim_json 0 "\"final\":\\[" sim --N 200 --tau-max 0.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_json)
+roughcool_cli_test(sim_seed_negative 2 "seed = -1 is out of range" sim --seed -1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_seed)
+roughcool_cli_test(sim_N_scientific 0 "\"N\":100," sim --N 1e2 --tau-max 0.1 --json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_N_1e2)
