@@ -17,6 +17,8 @@ add_executable(roughcool
   cmd_dsmc.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
+# CLI11 and nlohmann/json are header-only and dominate the compile time of every cmd_*.cpp.
+target_precompile_headers(roughcool PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <fmt/format.h>)
 target_compile_options(roughcool PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_link_libraries(roughcool PRIVATE roughcool::theory CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_link_libraries(roughcool PRIVATE roughcool::sim roughcool::compare)

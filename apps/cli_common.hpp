@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
 
@@ -32,6 +33,31 @@ void require_range(const std::string& name, double value, double lo, double hi, 
 CLI::Validator count_in_range(const std::string& name, double lo, double hi = 1073741824.0);
 /// Validator for a seed: a decimal integer in [0, 2^64 - 1], exactly ("-1" would otherwise wrap to 2^64 - 1).
 CLI::Validator seed_value(const std::string& name);
+/// The one check of every enum option: a name of the enum's table passes; anything else is
+/// "NAME = TEXT is out of range: allowed a, b or c" (NAME: the flag without its dashes).
+template <NamedEnum E>
+CLI::Validator enum_value(const std::string& name) {
+  std::string names;
+  for (const auto n : enum_names<E>()) names += (names.empty() ? "" : "|") + std::string(n);
+  return CLI::Validator(
+      [name](std::string& text) -> std::string {
+        return parse_enum<E>(text) ? std::string() : InvalidParameter(name, enum_choices<E>(), text).what();
+      },
+      names);
+}
+/// An option FLAG whose value is one of the names of E; the help shows the names and the default by name.
+template <NamedEnum E>
+CLI::Option* add_enum_option(CLI::App& cmd, const std::string& flag, E& value, const std::string& help) {
+  const auto assign = [&value](const CLI::results_t& text) {
+    const auto parsed = parse_enum<E>(text.back());
+    if (parsed) value = *parsed;
+    return parsed.has_value();
+  };
+  return cmd.add_option(flag, assign, help)
+      ->type_name("NAME")
+      ->check(enum_value<E>(flag.substr(flag.find_first_not_of('-'))))
+      ->default_str(std::string(enum_name(value)));
+}
 /// Strictly increasing, finite list.
 void require_increasing(const std::string& name, const std::vector<double>& values);
 /// Every option that takes a value refuses an empty one ("--eps ''" would otherwise read as 0, "-o ''" as stdout).

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <iostream>
-#include <map>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -22,30 +21,14 @@ struct CoolArgs {
   double tau_min = 1e-3, tau_max = 1e6;
   int points = 61;
   CoolingOptions cooling;
-  std::string method_name = "gsl-rk8pd";
-  std::string model_name = "full";
 };
-
-CoolingModel parse_model(const std::string& name) {
-  static const std::map<std::string, CoolingModel> models{{"full", CoolingModel::full},
-                                                          {"small-mu", CoolingModel::small_mu},
-                                                          {"smooth", CoolingModel::smooth},
-                                                          {"auto", CoolingModel::automatic}};
-  const auto it = models.find(name);
-  if (it == models.end()) throw InvalidParameter("model", "full, small-mu, smooth or auto", name);
-  return it->second;
-}
 
 void run_cool(const CoolArgs& a) {
   const Material m = a.material.get();
   require_range("T0", a.T0, 1e-300, 1e300, "(0, inf)");
   if (!(a.T0 > 0)) throw InvalidParameter("T0", "(0, inf)", a.T0);
   require_range("R0", a.R0, 0.0, 1e300, "[0, inf)");
-  CoolingOptions o = a.cooling;
-  o.model = parse_model(a.model_name);
-  const auto method = parse_ode_method(a.method_name);
-  if (!method) throw InvalidParameter("method", "cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf or rk4", a.method_name);
-  o.method = *method;
+  const CoolingOptions& o = a.cooling;
   require_range("rtol", o.rtol, 1e-15, 0.5, "[1e-15, 0.5]");
   require_range("atol", o.atol, 0.0, 0.5, "[0, 0.5] (0 = derived from rtol)");
   if (!(o.rk4_step > 0) || !std::isfinite(o.rk4_step)) throw InvalidParameter("rk4-step", "(0, inf)", o.rk4_step);
@@ -70,10 +53,10 @@ void run_cool(const CoolArgs& a) {
   meta.material(m)
       .set("T0", a.T0)
       .set("R0", a.R0)
-      .set("model_requested", a.model_name)
-      .set("model", std::string(to_string(r.model)))
+      .set("model_requested", std::string(enum_name(o.model)))
+      .set("model", std::string(enum_name(r.model)))
       .set("model_error_bound", json_number(r.model_error_bound))
-      .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(to_string(o.method)))
+      .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(enum_name(o.method)))
       .set("rtol", o.rtol)
       .set("atol_log_variables", o.atol)
       .set("variables", r.model == CoolingModel::full ? "s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T); Taylor start at tau = 1e-7/sqrt(T0)" : "s = ln(1 + sqrt(T0) tau), Y = ln R; T exact (Haff)")
@@ -89,8 +72,8 @@ void run_cool(const CoolArgs& a) {
     std::cerr << fmt::format(
         "roughcool cool: eps={} mu={} beta0={} | model {} ({}), {} steps, {:.3g} ms\n"
         "  tau = {:.4g}: T = {:.6e}, R = {:.6e}, R/T = {:.6g}\n  wrote {} rows to {}\n",
-        m.eps, m.mu, m.beta0, to_string(r.model),
-        r.model == CoolingModel::smooth ? "exact" : to_string(o.method), r.stats.steps, seconds * 1e3, last.tau,
+        m.eps, m.mu, m.beta0, enum_name(r.model),
+        r.model == CoolingModel::smooth ? "exact" : enum_name(o.method), r.stats.steps, seconds * 1e3, last.tau,
         last.T, last.R, last.R / last.T, t.rows.size(), a.output.out_file);
   }
 }
@@ -111,8 +94,7 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
   tau->excludes(c->add_option("--tau-max", args->tau_max, "last output time of the log-spaced grid")->capture_default_str());
   tau->excludes(c->add_option("--tau-min", args->tau_min, "first output time of the log-spaced grid")->capture_default_str());
   tau->excludes(c->add_option("--points", args->points, "number of log-spaced output times")->capture_default_str());
-  c->add_option("--method", args->method_name, "integrator: cvode-bdf, cvode-adams, gsl-rk8pd, gsl-msbdf, rk4")
-      ->capture_default_str();
+  add_enum_option(*c, "--method", args->cooling.method, "integrator");
   c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R")->capture_default_str();
   c->add_option("--atol", args->cooling.atol,
                 "local absolute tolerance on ln T and ln(R/T), i.e. a per-step relative tolerance of T and R; "
@@ -120,10 +102,9 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
       ->capture_default_str();
   c->add_option("--rk4-step", args->cooling.rk4_step, "rk4 only: fixed step in s = ln(sqrt(T0) tau)")
       ->capture_default_str();
-  c->add_option("--model", args->model_name,
-                "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "
-                "a-priori error bound meets --rtol)")
-      ->capture_default_str();
+  add_enum_option(*c, "--model", args->cooling.model,
+                  "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "
+                  "a-priori error bound meets --rtol)");
   args->output.add_to(*c);
   c->callback([args] { run_cool(*args); });
 }};

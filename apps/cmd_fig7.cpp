@@ -37,7 +37,7 @@ void run_fig7(const Fig7Args& a) {
   }
   Metadata meta = Metadata::for_command("fig7");
   meta.material(a.material.m).set("mu", "see column mu").set("T0", 1.0).set("R0", 0.0).set("model", "full")
-      .set("method", std::string(to_string(o.method))).set("rtol", o.rtol);
+      .set("method", std::string(enum_name(o.method))).set("rtol", o.rtol);
   write_table(meta, t, a.output.json, a.output.out_file);
 }
 

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <string_view>
-#include <map>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -13,7 +12,7 @@
 
 namespace {
 
-enum class Vary { eps, beta0 };
+using Vary = roughcool::ContinuationParameter;
 
 struct PhaseCmd {
   Vary vary = Vary::eps;
@@ -30,9 +29,8 @@ static roughcool::app::RegisterCommand reg{"phase", [](CLI::App& parent) {
       "Phase diagram at fixed beta0 (Fig. 4): columns eps, mu1, mu2. mu < mu1: smooth phase (rotational energy "
       "survives), mu1 < mu < mu2: intermediate (depends on R(0)/T(0)), mu > mu2: rough (constant R/T). mu1 by "
       "pseudo-arclength continuation of the fold of Eq. (23), corrected by Newton at each eps.");
-  c->add_option("--vary", o->vary, "eps: line mu1(eps) at fixed --beta0 (Fig. 4); beta0: mu1(beta0) at fixed --eps")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, Vary>{{"eps", Vary::eps}, {"beta0", Vary::beta0}}))
-      ->capture_default_str();
+  roughcool::app::add_enum_option(*c, "--vary", o->vary,
+                                  "eps: line mu1(eps) at fixed --beta0 (Fig. 4); beta0: mu1(beta0) at fixed --eps");
   c->add_option("--beta0", o->beta0, "tangential restitution of sticking contacts, in (-1, 1] (--vary eps)")
       ->capture_default_str();
   c->add_option("--eps", o->eps, "normal restitution, in [0, 1] (--vary beta0)")->capture_default_str();

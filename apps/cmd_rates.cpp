@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <map>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -22,30 +21,36 @@ constexpr double max_montecarlo_samples = 1e9;
 
 enum class RateMethod { closed, quadrature, montecarlo };
 
+}  // namespace
+}  // namespace roughcool::app
+
+template <>
+struct roughcool::EnumNames<roughcool::app::RateMethod> {
+  static constexpr std::string_view parameter = "method";
+  static constexpr std::array table{EnumName{app::RateMethod::closed, "closed"},
+                                    EnumName{app::RateMethod::quadrature, "quadrature"},
+                                    EnumName{app::RateMethod::montecarlo, "montecarlo"}};
+};
+
+namespace roughcool::app {
+namespace {
+
 struct RatesArgs {
   MaterialOptions material;
   OutputOptions output;
   double T = 1.0, R = 0.0;
-  std::string method_name = "closed";
+  RateMethod method = RateMethod::closed;
   std::uint64_t samples = 1'000'000;
   std::uint64_t seed = 1;
   double kappa = 0.0;
 };
-
-RateMethod parse_method(const std::string& name) {
-  static const std::map<std::string, RateMethod> methods{
-      {"closed", RateMethod::closed}, {"quadrature", RateMethod::quadrature}, {"montecarlo", RateMethod::montecarlo}};
-  const auto it = methods.find(name);
-  if (it == methods.end()) throw InvalidParameter("method", "closed, quadrature or montecarlo", name);
-  return it->second;
-}
 
 void run_rates(const RatesArgs& a) {
   const Material m = a.material.get();
   require_range("T", a.T, 0.0, 1e300, "(0, inf)");
   if (!(a.T > 0.0)) throw InvalidParameter("T", "(0, inf)", a.T);
   require_range("R", a.R, 0.0, 1e300, "[0, inf)");
-  const RateMethod method = parse_method(a.method_name);
+  const RateMethod method = a.method;
   require_range("kappa", a.kappa, 0.0, 1e300, "[0, inf)");
   if (a.kappa > 0.0 && method != RateMethod::montecarlo)
     throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);
@@ -56,7 +61,7 @@ void run_rates(const RatesArgs& a) {
   meta.material(m).set("T", a.T).set("R", a.R).set("alpha", json_number(alpha));
   meta.set("model", "homogeneous cooling state, Eq. (18) (Gaussian velocities and spins)");
   meta.set("units", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t");
-  meta.set("method", a.method_name);
+  meta.set("method", std::string(enum_name(a.method)));
 
   double dT = 0, dR = 0, dlnT = 0, aT = 0, aR = 0;
   nlohmann::ordered_json std_error;
@@ -137,10 +142,9 @@ const RegisterCommand reg{"rates", [](CLI::App& parent) {
   args->material.add_to(*c);
   c->add_option("--T", args->T, "translational temperature T = T_tr/T_tr(0), > 0")->capture_default_str();
   c->add_option("--R", args->R, "rotational temperature R = T_rot/T_tr(0), >= 0")->capture_default_str();
-  c->add_option("--method", args->method_name,
-                "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
-                "(sampled pairs, with standard errors)")
-      ->capture_default_str();
+  add_enum_option(*c, "--method", args->method,
+                  "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
+                  "(sampled pairs, with standard errors)");
   c->add_option("--samples", args->samples,
                 fmt::format("montecarlo: number of sampled colliding pairs, at most {:g} (about a minute)",
                             max_montecarlo_samples))

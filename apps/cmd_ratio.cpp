@@ -41,9 +41,9 @@ static roughcool::app::RegisterCommand reg{"ratio", [](CLI::App& parent) {
     for (const auto& z : st.zeros) {
       r["k"].push_back(z.k);
       r["x"].push_back(z.x);
-      r["stability"].push_back(to_string(z.stability));
+      r["stability"].push_back(std::string(enum_name(z.stability)));
     }
-    r["phase"] = to_string(st.phase);
+    r["phase"] = std::string(enum_name(st.phase));
     r["critical_ratio"] = st.critical_ratio ? nlohmann::ordered_json(*st.critical_ratio) : nlohmann::ordered_json();
     r["limit_large_x"] = app::json_number(AsymptoticFunction(m).limit_large_x());
     if (opts->out.json) {
@@ -51,8 +51,8 @@ static roughcool::app::RegisterCommand reg{"ratio", [](CLI::App& parent) {
       return;
     }
     for (const auto& [k, v] : meta.fields.items()) std::cout << "# " << k << ": " << v.dump() << "\n";
-    std::cout << "phase: " << to_string(st.phase) << "\n";
-    for (const auto& z : st.zeros) std::cout << fmt::format("k = {}  (x0 = {}, {})\n", z.k, z.x, to_string(z.stability));
+    std::cout << "phase: " << enum_name(st.phase) << "\n";
+    for (const auto& z : st.zeros) std::cout << fmt::format("k = {}  (x0 = {}, {})\n", z.k, z.x, enum_name(z.stability));
     if (st.critical_ratio) std::cout << fmt::format("critical_ratio = {}\n", *st.critical_ratio);
   });
 }};

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include <iostream>
-#include <map>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -16,26 +15,42 @@
 namespace roughcool::app {
 namespace {
 
+// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
+enum class Scene { fig2, fig3, fig8 };
+
+}  // namespace
+}  // namespace roughcool::app
+
+template <>
+struct roughcool::EnumNames<roughcool::app::Scene> {
+  static constexpr std::string_view parameter = "scene";
+  static constexpr std::array table{EnumName{app::Scene::fig2, "fig2"}, EnumName{app::Scene::fig3, "fig3"},
+                                    EnumName{app::Scene::fig8, "fig8"}};
+};
+
+namespace roughcool::app {
+namespace {
+
+Material scene_material(Scene scene) {
+  switch (scene) {
+    case Scene::fig2: return {0.9, 0.5, 0.5, -1.0, 0.4};
+    case Scene::fig3: return {0.3, 0.2, 0.5, -1.0, 0.4};
+    case Scene::fig8: return {0.87, 0.25, 0.43, -1.0, 0.4};
+  }
+  return {};
+}
+
 struct ReportArgs {
   MaterialOptions material;
   compare::ReportConfig config;
-  std::string scene = "fig2";
+  Scene scene = Scene::fig2;
   bool no_plots = false;
   bool json = false;
 };
 
-// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
-const std::map<std::string, Material>& scenes() {
-  static const std::map<std::string, Material> s{{"fig2", {0.9, 0.5, 0.5, -1.0, 0.4}},
-                                                  {"fig3", {0.3, 0.2, 0.5, -1.0, 0.4}},
-                                                  {"fig8", {0.87, 0.25, 0.43, -1.0, 0.4}}};
-  return s;
-}
-
 void run_report(ReportArgs& a, const CLI::App& cmd) {
-  const auto it = scenes().find(a.scene);
-  if (it == scenes().end()) throw InvalidParameter("scene", "fig2, fig3 or fig8", a.scene);
-  Material m = it->second;
+  Material m = scene_material(a.scene);
+  const std::string scene(enum_name(a.scene));
   // Explicit material options override the scene, and the title says so: the run is no longer the paper's scene.
   std::string changed;
   const auto override_with = [&](const char* flag, double& field, double value) {
@@ -51,9 +66,9 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
   validate(m);
   auto& c = a.config;
   c.material = m;
-  c.scene = a.scene + changed;
+  c.scene = scene + changed;
   c.plots = !a.no_plots;
-  if (c.out_dir.empty()) c.out_dir = "report-" + a.scene;
+  if (c.out_dir.empty()) c.out_dir = "report-" + scene;
   compare::Report report(c);
   report.run();
   const auto& last = report.comparison().back();
@@ -65,7 +80,7 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
     for (const auto& z : report.asymptotic().zeros) zeros.push_back(z.k);
     print_json(Metadata{meta}, {{"report", c.out_dir + "/report.md"},
-                                {"phase", m.beta_min > -1 ? "haff (floor)" : to_string(report.asymptotic().phase)},
+                                {"phase", m.beta_min > -1 ? "haff (floor)" : std::string(enum_name(report.asymptotic().phase))},
                                 {"k", zeros},
                                 {"tau", last.tau},
                                 {"T_sim", last.T_sim}, {"T_se", last.T_se}, {"T_theory", last.T_theory},
@@ -79,7 +94,7 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
       "roughcool report {}: eps={} mu={} beta0={} | theory phase: {}\n"
       "  tau = {:.4g}: T sim/theory = {:.4f}, R sim/theory = {}; spin kurtosis {} (Gaussian 3), "
       "top-1% energy share {:.3g} (Maxwell {:.3g})\n  {} collisions in {:.1f} s; wrote {}/report.md\n",
-      c.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : to_string(report.asymptotic().phase), last.tau,
+      c.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : enum_name(report.asymptotic().phase), last.tau,
       last.T_sim / last.T_theory,
       last.R_theory > 0 ? fmt::format("{:.4f}", last.R_sim / last.R_theory) : std::string("- (R = 0)"),
       std::isfinite(report.spin().kurtosis_component) ? fmt::format("{:.3g}", report.spin().kurtosis_component)
@@ -95,8 +110,7 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
       "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
       "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
       "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.");
-  c->add_option("--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)")
-      ->capture_default_str();
+  add_enum_option(*c, "--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)");
   args->material.add_to(*c);
   c->add_option("--N", args->config.N, "particles per replica")
       ->transform(count_in_range("N", 2))

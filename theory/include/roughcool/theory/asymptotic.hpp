@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool {
@@ -56,6 +57,18 @@ enum class Stability { stable, unstable, marginal };
 enum class Phase { rough, intermediate, smooth };
 const char* to_string(Stability s);
 const char* to_string(Phase p);
+template <>
+struct EnumNames<Stability> {
+  static constexpr std::string_view parameter = "stability";
+  static constexpr std::array table{EnumName{Stability::stable, "stable"}, EnumName{Stability::unstable, "unstable"},
+                                    EnumName{Stability::marginal, "marginal"}};
+};
+template <>
+struct EnumNames<Phase> {
+  static constexpr std::string_view parameter = "phase";
+  static constexpr std::array table{EnumName{Phase::rough, "rough"}, EnumName{Phase::intermediate, "intermediate"},
+                                    EnumName{Phase::smooth, "smooth"}};
+};
 
 /// A zero x0 of f: a stationary ratio k = R/T = q (x0^2 - 1).
 struct FixedPoint {

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/material.hpp"
 
@@ -17,6 +18,12 @@ enum class CoolingModel {
   automatic,  ///< the cheapest of smooth, small_mu, full whose a-priori error bound meets the tolerance
 };
 std::string_view to_string(CoolingModel m);
+template <>
+struct EnumNames<CoolingModel> {
+  static constexpr std::string_view parameter = "model";
+  static constexpr std::array table{EnumName{CoolingModel::full, "full"}, EnumName{CoolingModel::small_mu, "small-mu"},
+                                    EnumName{CoolingModel::smooth, "smooth"}, EnumName{CoolingModel::automatic, "auto"}};
+};
 
 struct CoolingOptions {
   CoolingModel model = CoolingModel::full;

@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
+
 namespace roughcool {
 
 enum class OdeMethod {
@@ -23,6 +25,13 @@ enum class OdeMethod {
 std::string_view to_string(OdeMethod m);
 /// Inverse of to_string; for the CLI edge only (libraries take the enum).
 std::optional<OdeMethod> parse_ode_method(std::string_view name);
+template <>
+struct EnumNames<OdeMethod> {
+  static constexpr std::string_view parameter = "method";
+  static constexpr std::array table{EnumName{OdeMethod::cvode_bdf, "cvode-bdf"}, EnumName{OdeMethod::cvode_adams, "cvode-adams"},
+                                    EnumName{OdeMethod::gsl_rk8pd, "gsl-rk8pd"}, EnumName{OdeMethod::gsl_msbdf, "gsl-msbdf"},
+                                    EnumName{OdeMethod::rk4, "rk4"}};
+};
 
 inline constexpr std::array<OdeMethod, 5> all_ode_methods{OdeMethod::cvode_bdf, OdeMethod::cvode_adams,
                                                           OdeMethod::gsl_rk8pd, OdeMethod::gsl_msbdf, OdeMethod::rk4};

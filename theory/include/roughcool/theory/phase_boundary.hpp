@@ -3,6 +3,7 @@
 // f of Eq. (23) acquires a double zero (f = 0 and df/dx = 0). Derivation and method: docs/phase.md.
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool {
@@ -33,6 +34,12 @@ inline double mu1(double eps, double beta0, double q = 0.4) { return mu1_fold(ep
 
 /// Which parameter the fold curve is continued in.
 enum class ContinuationParameter { eps, beta0 };
+template <>
+struct EnumNames<ContinuationParameter> {
+  static constexpr std::string_view parameter = "parameter";
+  static constexpr std::array table{EnumName{ContinuationParameter::eps, "eps"},
+                                    EnumName{ContinuationParameter::beta0, "beta0"}};
+};
 
 struct ContinuationOptions {
   ContinuationParameter parameter = ContinuationParameter::eps;
@@ -47,6 +54,14 @@ struct ContinuationOptions {
 /// Why the continuation stopped.
 enum class ContinuationEnd { reached_end, approached_mu2, step_underflow, too_many_points };
 const char* to_string(ContinuationEnd e);
+template <>
+struct EnumNames<ContinuationEnd> {
+  static constexpr std::string_view parameter = "end";
+  static constexpr std::array table{
+      EnumName{ContinuationEnd::reached_end, "reached_end"}, EnumName{ContinuationEnd::approached_mu2, "approached_mu2"},
+      EnumName{ContinuationEnd::step_underflow, "step_underflow"},
+      EnumName{ContinuationEnd::too_many_points, "too_many_points"}};
+};
 
 struct FoldBranch {
   std::vector<FoldPoint> points;  ///< along the branch, starting at `from`
