@@ -49,7 +49,7 @@ void run_cool(const CoolArgs& a) {
   const CoolingResult r = cool(m, a.T0, a.R0, taus, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  Metadata meta = Metadata::for_command("cool");
+  Provenance meta = Provenance::for_command("cool");
   meta.material(m)
       .set("T0", a.T0)
       .set("R0", a.R0)

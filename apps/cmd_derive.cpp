@@ -23,7 +23,7 @@ void run_derive(const DeriveArgs& a) {
   require_range("ratio", a.options.ratio, 0.0, 1e12, "[0, 1e12]");
   if (a.options.samples < 1000) throw InvalidParameter("samples", "an integer >= 1000", double(a.options.samples));
   const auto steps = compare::derivation_walkthrough(m, a.options);
-  Metadata meta = Metadata::for_command("derive");
+  Provenance meta = Provenance::for_command("derive");
   meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
   int failed = 0;
   for (const auto& s : steps) failed += s.passed ? 0 : 1;
@@ -47,7 +47,7 @@ void run_derive(const DeriveArgs& a) {
     text += fmt::format("\n{} of {} steps agree within their tolerance.\n", steps.size() - failed, steps.size());
     // What made it (the JSON form carries the same as "meta").
     text += "\n<!-- provenance\n";
-    for (const auto& [k, v] : meta.fields.items()) text += fmt::format("{}: {}\n", k, v.is_string() ? v.get<std::string>() : v.dump());
+    text += meta.lines();
     text += "-->\n";
   }
   write_output(a.output.out_file, text);

@@ -37,7 +37,7 @@ void run_dsmc_cmd(DsmcCliOptions& o) {
 
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
 
-  Metadata meta = Metadata::for_command("dsmc");
+  Provenance meta = Provenance::for_command("dsmc");
   meta.material(o.p.material)
       .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31); spatially "
                     "homogeneous Boltzmann-Enskog equation (molecular chaos)")

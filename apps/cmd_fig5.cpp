@@ -67,9 +67,9 @@ static roughcool::app::RegisterCommand reg{"fig5", [](CLI::App& parent) {
       for (const auto& F : fs) row.push_back(x * F.f_alpha(alpha));
       t.rows.push_back(std::move(row));
     }
-    auto meta = app::Metadata::for_command("fig5");
+    auto meta = Provenance::for_command("fig5");
     nlohmann::ordered_json mj = nlohmann::ordered_json::array();
-    for (double mu : mus) mj.push_back(app::json_number(mu));
+    for (double mu : mus) mj.push_back(json_number(mu));
     meta.set("eps", o->eps).set("beta0", o->beta0).set("q", o->q).set("mu", mj)
         .set("model", "g(x) = x f(x), Eq. (23)").set("method", "direct evaluation").set("seed", nullptr);
     app::write_table(meta, t, o->out.json, o->out.out_file);

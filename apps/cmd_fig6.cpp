@@ -53,9 +53,9 @@ static roughcool::app::RegisterCommand reg{"fig6", [](CLI::App& parent) {
       }
       t.rows.push_back(std::move(row));
     }
-    auto meta = app::Metadata::for_command("fig6");
+    auto meta = Provenance::for_command("fig6");
     nlohmann::ordered_json mj = nlohmann::ordered_json::array();
-    for (double mu : o->mu) mj.push_back(app::json_number(mu));
+    for (double mu : o->mu) mj.push_back(json_number(mu));
     meta.set("beta0", o->beta0).set("q", o->q).set("mu", mj).set("R0", 0.0)
         .set("model", "smallest zero of Eq. (23): the stable ratio reached from R(0) = 0")
         .set("method", "asymptotic_state (docs/phase.md)")

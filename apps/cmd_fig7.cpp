@@ -35,7 +35,7 @@ void run_fig7(const Fig7Args& a) {
     const auto r = cool(m, 1.0, 0.0, taus, o);
     for (const auto& p : r.points) t.rows.push_back({mu, p.tau, p.T, p.R});
   }
-  Metadata meta = Metadata::for_command("fig7");
+  Provenance meta = Provenance::for_command("fig7");
   meta.material(a.material.m).set("mu", "see column mu").set("T0", 1.0).set("R0", 0.0).set("model", "full")
       .set("method", std::string(enum_name(o.method))).set("rtol", o.rtol);
   write_table(meta, t, a.output.json, a.output.out_file);

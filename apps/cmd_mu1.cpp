@@ -30,7 +30,7 @@ static roughcool::app::RegisterCommand reg{"mu1", [](CLI::App& parent) {
     using namespace roughcool;
     const FoldOptions fo;
     const FoldPoint p = mu1_fold(o->eps, o->beta0, o->q, fo);
-    auto meta = app::Metadata::for_command("mu1");
+    auto meta = Provenance::for_command("mu1");
     meta.set("eps", o->eps).set("beta0", o->beta0).set("q", o->q)
         .set("model", "fold of Eq. (23): f = 0 and df/dx = 0")
         .set("method", "global bracket on sign of max (1+y^2) f over all x > 1, then Newton on (log alpha, log mu)")
@@ -38,8 +38,8 @@ static roughcool::app::RegisterCommand reg{"mu1", [](CLI::App& parent) {
         .set("seed", nullptr);
     nlohmann::ordered_json r;
     r["mu1"] = p.mu1;
-    r["x_fold"] = app::json_number(p.x_fold);
-    r["k_fold"] = app::json_number(p.q * p.alpha);
+    r["x_fold"] = json_number(p.x_fold);
+    r["k_fold"] = json_number(p.q * p.alpha);
     r["mu2"] = p.mu2;
     r["newton_iterations"] = p.newton_iterations;
     r["residual_f"] = p.residual_f;

@@ -61,7 +61,7 @@ static roughcool::app::RegisterCommand reg{"phase", [](CLI::App& parent) {
       for (int i = 0; i < o->points; ++i) g[i] = i + 1 == o->points ? hi : lo + (hi - lo) * i / (o->points - 1);
       return g;
     };
-    auto meta = app::Metadata::for_command("phase");
+    auto meta = Provenance::for_command("phase");
     std::vector<FoldPoint> line;
     app::Table t;
     if (o->vary == Vary::eps) {

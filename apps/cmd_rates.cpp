@@ -57,7 +57,7 @@ void run_rates(const RatesArgs& a) {
 
   const double alpha = a.R / (m.q * a.T);
   const double sqrtT = std::sqrt(a.T), t32 = a.T * sqrtT;
-  Metadata meta = Metadata::for_command("rates");
+  Provenance meta = Provenance::for_command("rates");
   meta.material(m).set("T", a.T).set("R", a.R).set("alpha", json_number(alpha));
   meta.set("model", "homogeneous cooling state, Eq. (18) (Gaussian velocities and spins)");
   meta.set("units", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t");

@@ -29,7 +29,7 @@ static roughcool::app::RegisterCommand reg{"ratio", [](CLI::App& parent) {
     using namespace roughcool;
     const Material m = opts->mat.get();
     const AsymptoticState st = asymptotic_state(m);
-    auto meta = app::Metadata::for_command("ratio").material(m);
+    auto meta = Provenance::for_command("ratio").material(m);
     meta.set("model", "HCS Eqs. (18), (23)-(27) of Herbst, Huthmann & Zippelius (2000)")
         .set("method", std::string("zero count from the unique maximum of (1+y^2) f (docs/phase.md); ") + st.method)
         .set("tolerance", "TOMS 748 on alpha = x^2 - 1 to 52 bits")
@@ -45,12 +45,12 @@ static roughcool::app::RegisterCommand reg{"ratio", [](CLI::App& parent) {
     }
     r["phase"] = std::string(enum_name(st.phase));
     r["critical_ratio"] = st.critical_ratio ? nlohmann::ordered_json(*st.critical_ratio) : nlohmann::ordered_json();
-    r["limit_large_x"] = app::json_number(AsymptoticFunction(m).limit_large_x());
+    r["limit_large_x"] = json_number(AsymptoticFunction(m).limit_large_x());
     if (opts->out.json) {
       app::print_json(meta, r);
       return;
     }
-    for (const auto& [k, v] : meta.fields.items()) std::cout << "# " << k << ": " << v.dump() << "\n";
+    std::cout << meta.lines("# ");
     std::cout << "phase: " << enum_name(st.phase) << "\n";
     for (const auto& z : st.zeros) std::cout << fmt::format("k = {}  (x0 = {}, {})\n", z.k, z.x, enum_name(z.stability));
     if (st.critical_ratio) std::cout << fmt::format("critical_ratio = {}\n", *st.critical_ratio);

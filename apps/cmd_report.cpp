@@ -8,7 +8,6 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
-#include "roughcool/version.hpp"
 #include "roughcool/compare/report.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -73,13 +72,9 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
   report.run();
   const auto& last = report.comparison().back();
   if (a.json) {
-    nlohmann::ordered_json meta{{"program", "roughcool"}, {"version", roughcool::version}, {"command", "report"},
-                                {"scene", c.scene}, {"eps", m.eps}, {"mu", json_number(m.mu)}, {"beta0", m.beta0},
-                                {"beta_min", m.beta_min}, {"q", m.q}, {"N", c.N}, {"phi", c.phi}, {"tc", c.tc},
-                                {"tau_max", c.tau_max}, {"replicas", c.replicas}, {"seed", c.seed}};
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
     for (const auto& z : report.asymptotic().zeros) zeros.push_back(z.k);
-    print_json(Metadata{meta}, {{"report", c.out_dir + "/report.md"},
+    print_json(report.provenance(), {{"report", c.out_dir + "/report.md"},
                                 {"phase", m.beta_min > -1 ? "haff (floor)" : std::string(enum_name(report.asymptotic().phase))},
                                 {"k", zeros},
                                 {"tau", last.tau},

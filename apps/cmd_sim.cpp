@@ -73,7 +73,7 @@ class ProgressBar {
 };
 
 // How one run ended, for its metadata.
-void record_end(Metadata& m, const sim::RunResult& r) {
+void record_end(Provenance& m, const sim::RunResult& r) {
   if (r.stopped_by == sim::RunResult::StoppedBy::tau_max) {
     m.set("stopped_by", "tau_max");
     return;
@@ -91,7 +91,7 @@ void run_sim(SimOptions& o) {
   sim::validate(o.run);
   prepare_output_directory(o.run.dir);
 
-  Metadata meta = Metadata::for_command("sim");
+  Provenance meta = Provenance::for_command("sim");
   meta.material(o.p.material)
       .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)")
       .set("method", fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
@@ -118,7 +118,7 @@ void run_sim(SimOptions& o) {
   // At every checkpoint the rows so far are written too, so that a killed run leaves its series up to the last
   // checkpoint on disk (the finished run replaces the file).
   o.run.on_checkpoint = [&meta, &o](const sim::Params& p, const std::vector<sim::Row>& rows) {
-    Metadata m = meta;
+    Provenance m = meta;
     m.set("stopped_by", "still running: the rows up to the last checkpoint (resume with --resume)");
     sim::RunResult r;
     r.rows = rows;
@@ -156,7 +156,7 @@ void run_sim(SimOptions& o) {
 
   if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
-      Metadata mk = meta;
+      Provenance mk = meta;
       const sim::RunResult& r = results[static_cast<std::size_t>(k)];
       mk.set("stream", k).set("collisions", r.collisions).set("tc_elastic_collisions", r.tc_elastic);
       record_end(mk, r);

@@ -13,7 +13,7 @@ Table replica_rows(const sim::RunResult& result) {
   return t;
 }
 
-Table series_table(const std::vector<sim::RunResult>& results, Metadata& meta) {
+Table series_table(const std::vector<sim::RunResult>& results, Provenance& meta) {
   if (results.size() == 1) return replica_rows(results[0]);
   Table t;
   t.columns = {"tau", "T", "T_se", "R", "R_se", "collisions_per_particle", "collisions_per_particle_se"};
@@ -22,7 +22,7 @@ Table series_table(const std::vector<sim::RunResult>& results, Metadata& meta) {
   return t;
 }
 
-void write_series(const Metadata& meta, const Table& t, const std::string& file, bool json) {
+void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json) {
   for (const auto& row : t.rows)
     for (double x : row)
       if (!std::isfinite(x)) throw SolverFailure("non-finite value in the time series");

@@ -10,10 +10,10 @@ namespace roughcool::app {
 
 /// tau,T,R,collisions_per_particle for one replica; with more, the replica means and their standard errors
 /// (and a "statistics" entry in meta).
-Table series_table(const std::vector<sim::RunResult>& results, Metadata& meta);
+Table series_table(const std::vector<sim::RunResult>& results, Provenance& meta);
 /// One replica's rows.
 Table replica_rows(const sim::RunResult& result);
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
-void write_series(const Metadata& meta, const Table& t, const std::string& file, bool json);
+void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);
 
 }  // namespace roughcool::app

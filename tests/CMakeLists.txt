@@ -27,6 +27,8 @@ roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIB
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
 roughcool_add_test(test_enum_names SOURCES test_enum_names.cpp LIBS roughcool::theory)
+roughcool_add_test(test_provenance SOURCES test_provenance.cpp LIBS roughcool::theory)
+roughcool_add_test(test_output_file SOURCES test_output_file.cpp LIBS roughcool::theory)
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
 roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)

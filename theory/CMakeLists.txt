@@ -13,7 +13,9 @@ roughcool_add_library(theory
     src/hcs_montecarlo.cpp
     src/integrators.cpp
     src/cooling.cpp
-  PUBLIC_LIBS Eigen3::Eigen Boost::headers
+    src/provenance.cpp
+    src/output_file.cpp
+  PUBLIC_LIBS Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
   PRIVATE_LIBS fmt::fmt GSL::gsl roughcool_sundials_cvode
   EXTRA_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/roughcool/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roughcool)

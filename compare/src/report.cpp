@@ -6,13 +6,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/output_file.hpp"
 #include "roughcool/version.hpp"
 
 namespace roughcool::compare {
@@ -129,29 +129,7 @@ void Report::diagnose() {
 
 namespace {
 
-std::string header(const ReportConfig& c, const std::string& what) {
-  const auto& m = c.material;
-  return fmt::format(
-      "# program: roughcool\n# version: {}\n# command: report\n# content: {}\n# scene: {}\n# eps: {}\n# mu: {}\n"
-      "# beta0: {}\n# beta_min: {}\n# q: {}\n# N: {}\n# phi: {}\n# tc: {}\n# tau_max: {}\n# replicas: {}\n"
-      "# seed: {}\n# theory: Eq. (18) closed form, gsl-rk8pd, rtol 1e-10\n# simulation: event-driven (roughcool sim)\n"
-      "# dsmc: {}\n",
-      roughcool::version, what, c.scene, m.eps, m.mu, m.beta0, m.beta_min, m.q, c.N, c.phi, c.tc, c.tau_max,
-      c.replicas, c.seed,
-      c.dsmc_N > 0 ? fmt::format("homogeneous Boltzmann-Enskog (roughcool dsmc), {} particles x {} replicas, seed {}",
-                                 c.dsmc_N, c.replicas, c.seed)
-                   : std::string("none (dsmc_N = 0)"));
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(fmt::format("cannot write '{}'", p.string()));
-  }
-  fs::rename(tmp, p);
-}
+void write_text(const fs::path& p, const std::string& text) { write_file_atomically(p.string(), text); }
 
 std::string fmt_ratio(double a, double b) { return b > 0 ? fmt::format("{:.4f}", a / b) : "-"; }
 // A statistic of a distribution; "undefined" where it is 0/0 (all spins exactly 0 at mu = 0 and R(0) = 0).
@@ -159,17 +137,31 @@ std::string stat(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) 
 
 }  // namespace
 
+Provenance Report::provenance() const {
+  const auto& c = c_;
+  Provenance p = Provenance::for_command("report");
+  p.set("scene", c.scene).material(c.material).set("N", c.N).set("phi", c.phi).set("tc", c.tc)
+      .set("tau_max", c.tau_max).set("replicas", c.replicas).set("seed", c.seed)
+      .set("theory", "Eq. (18) closed form, gsl-rk8pd, rtol 1e-10")
+      .set("simulation", "event-driven (roughcool sim)")
+      .set("dsmc", c.dsmc_N > 0 ? fmt::format("homogeneous Boltzmann-Enskog (roughcool dsmc), {} particles x {} "
+                                              "replicas, seed {}", c.dsmc_N, c.replicas, c.seed)
+                                : std::string("none (dsmc_N = 0)"));
+  return p;
+}
+
 void Report::write() const {
+  const auto header = [this](const std::string& what) { return provenance().set("content", what).lines("# "); };
   const fs::path dir(c_.out_dir);
   // comparison table
-  std::string csv = header(c_, "theory vs simulation");
+  std::string csv = header("theory vs simulation");
   csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory,T_dsmc,T_dsmc_se,R_dsmc,R_dsmc_se\n";
   for (const auto& r : rows_)
     csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g},{:.10g},{:.4g},{:.10g},{:.4g}\n", r.tau,
                        r.T_sim, r.T_se, r.R_sim, r.R_se, r.T_theory, r.R_theory, r.T_dsmc, r.T_dsmc_se, r.R_dsmc,
                        r.R_dsmc_se);
   write_text(dir / "comparison.csv", csv);
-  std::string hcsv = header(c_, fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
+  std::string hcsv = header(fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
   hcsv += "ln_abs_omega,density,maxwell,lognormal\n";
   for (std::size_t i = 0; i < hist_.centre.size(); ++i)
     hcsv += fmt::format("{:.8g},{:.8g},{:.8g},{:.8g}\n", hist_.centre[i], hist_.density[i], hist_.maxwell[i],

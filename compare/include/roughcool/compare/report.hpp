@@ -10,6 +10,7 @@
 #include "roughcool/compare/diagnostics.hpp"
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/provenance.hpp"
 
 namespace roughcool::compare {
 
@@ -55,6 +56,9 @@ class Report {
   void write() const;
 
   const ReportConfig& config() const { return c_; }
+  /// What made the report: program, version, scene, material, simulation and DSMC parameters, theory method.
+  /// Every table's header and the command's JSON carry it.
+  Provenance provenance() const;
   const AsymptoticState& asymptotic() const { return asym_; }
   const std::vector<ComparisonRow>& comparison() const { return rows_; }
   const VectorDiagnostics& spin() const { return spin_; }

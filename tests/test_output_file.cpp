@@ -1,0 +1,69 @@
+// output_file.hpp: whole files or none, links kept, and the operating system's reason when a write fails.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "roughcool/theory/error.hpp"
+#include "roughcool/theory/output_file.hpp"
+
+using namespace roughcool;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Scratch files in the build tree (the tests run in their build directory).
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::current_path() / "output_file_scratch";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  fs::remove_all(p);
+  return p;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("the text replaces the file and no temporary file is left") {
+  const fs::path p = scratch("table.csv");
+  write_file_atomically(p.string(), "old\n");
+  write_file_atomically(p.string(), {"a,b\n", "1,2\n"});
+  CHECK(read(p) == "a,b\n1,2\n");
+  CHECK_FALSE(fs::exists(p.string() + ".tmp"));
+}
+
+TEST_CASE("through a symbolic link the target is replaced and the link kept") {
+  const fs::path target = scratch("target.csv"), link = scratch("link.csv");
+  write_file_atomically(target.string(), "old\n");
+  fs::create_symlink(target.filename(), link);
+  write_file_atomically(link.string(), "new\n");
+  CHECK(fs::is_symlink(link));
+  CHECK(read(target) == "new\n");
+}
+
+TEST_CASE("a file in a missing directory is an InputError with the operating system's reason") {
+  const fs::path p = scratch("missing") / "x.csv";
+  try {
+    write_file_atomically(p.string(), "x");
+    FAIL("no exception");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()) == "cannot write output file '" + p.string() + "': No such file or directory");
+  }
+  CHECK_FALSE(fs::exists(p.string() + ".tmp"));
+}
+
+TEST_CASE("a directory in the way is an InputError with the operating system's reason") {
+  const fs::path p = scratch("a-directory");
+  fs::create_directories(p);
+  CHECK_THROWS_WITH(write_file_atomically(p.string(), "x"),
+                    Catch::Contains("cannot write output file") && Catch::Contains("Is a directory"));
+  CHECK_FALSE(fs::exists(p.string() + ".tmp"));
+}

@@ -1,0 +1,17 @@
+#pragma once
+// Output files are written so that a reader never sees half of one: a temporary file next to it, then rename(2).
+#include <initializer_list>
+#include <string>
+#include <string_view>
+
+namespace roughcool {
+
+/// Writes `text` to `path` through PATH.tmp and rename(2). Through a symbolic link it replaces the link's target
+/// and keeps the link; into a device, FIFO or socket it writes directly (a rename would replace the node).
+/// InputError "cannot write output file 'PATH': REASON" (the operating system's reason) when anything fails; the
+/// temporary file is then removed.
+void write_file_atomically(const std::string& path, std::string_view text);
+/// The same for text in several parts (a header and a payload), written one after the other.
+void write_file_atomically(const std::string& path, std::initializer_list<std::string_view> parts);
+
+}  // namespace roughcool
