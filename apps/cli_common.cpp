@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -11,31 +12,47 @@
 #include <fstream>
 #include <map>
 
+#include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::app {
 
-void MaterialOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--eps", m.eps, "normal restitution coefficient epsilon: n.g' = -eps n.g, in [0, 1]")
-      ->capture_default_str();
-  cmd.add_option("--mu", m.mu,
-                 "Coulomb friction coefficient mu, in [0, inf]; 'inf' = constant tangential restitution beta0")
-      ->capture_default_str();
-  cmd.add_option("--beta0", m.beta0,
-                 "tangential restitution of sticking contacts, in (-1, 1]; -1 smooth, +1 perfectly rough")
-      ->capture_default_str();
-  cmd.add_option("--beta-min", m.beta_min,
-                 "floor on the tangential restitution (surface roughness, paper Sec. 4), in [-1, beta0]; "
-                 "-1 = no floor")
-      ->capture_default_str();
-  cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
-      ->capture_default_str();
+void MaterialOptions::add_to(CLI::App& cmd, unsigned fields) {
+  if (fields & material_eps)
+    cmd.add_option("--eps", m.eps, "normal restitution coefficient epsilon: n.g' = -eps n.g, in [0, 1]")
+        ->capture_default_str();
+  if (fields & material_mu)
+    cmd.add_option("--mu", m.mu,
+                   "Coulomb friction coefficient mu, in [0, inf]; 'inf' = constant tangential restitution beta0")
+        ->capture_default_str();
+  if (fields & material_beta0)
+    cmd.add_option("--beta0", m.beta0,
+                   "tangential restitution of sticking contacts, in (-1, 1]; -1 smooth, +1 perfectly rough")
+        ->capture_default_str();
+  if (fields & material_beta_min)
+    cmd.add_option("--beta-min", m.beta_min,
+                   "floor on the tangential restitution (surface roughness, paper Sec. 4), in [-1, beta0]; "
+                   "-1 = no floor")
+        ->capture_default_str();
+  if (fields & material_q)
+    cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
+        ->capture_default_str();
 }
 
 Material MaterialOptions::get() const {
   validate(m);
   return m;
 }
+
+std::vector<CLI::Option*> TimeGridOptions::add_to(CLI::App& cmd) {
+  return {cmd.add_option("--tau-min", tau_min, "first output time of the log-spaced grid, > 0")->capture_default_str(),
+          cmd.add_option("--tau-max", tau_max, "last output time of the log-spaced grid, > tau-min")->capture_default_str(),
+          cmd.add_option("--points", points, "number of log-spaced output times, >= 2")
+              ->transform(count_in_range("points", 2))
+              ->capture_default_str()};
+}
+
+std::vector<double> TimeGridOptions::grid() const { return log_spaced(tau_min, tau_max, points); }
 
 void OutputOptions::add_to(CLI::App& cmd, bool table) {
   cmd.add_flag("--json", json,
@@ -79,14 +96,6 @@ CLI::Validator seed_value(const std::string& name) {
       "INT in [0, 2^64 - 1]");
 }
 
-void require_increasing(const std::string& name, const std::vector<double>& values) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) throw InvalidParameter(name, "finite, strictly increasing values", values[i]);
-    if (i > 0 && !(values[i] > values[i - 1]))
-      throw InvalidParameter(name, "strictly increasing values", values[i]);
-  }
-}
-
 void refuse_empty_values(CLI::App& app) {
   const CLI::Validator not_empty(
       [](std::string& text) -> std::string {
@@ -100,21 +109,51 @@ void refuse_empty_values(CLI::App& app) {
   }
 }
 
-std::string message_with_flag(const InvalidParameter& e, const CLI::App* command) {
-  const std::string what = e.what();
-  if (command == nullptr) return what;
+namespace {
+
+// The flag that sets the library parameter `name` in `command`, or "" where it has none.
+std::string flag_of(const std::string& name, const CLI::App& command) {
   // Library names that are not the flag's name with '_' written as '-'.
   static const std::map<std::string, std::string> renamed{
       {"t_c", "tc"}, {"fixed_step", "rk4-step"}, {"histogram_bins", "bins"}};
-  const auto it = renamed.find(e.name());
-  std::string flag = it != renamed.end() ? it->second : e.name();
+  const auto it = renamed.find(name);
+  std::string flag = it != renamed.end() ? it->second : name;
   std::replace(flag.begin(), flag.end(), '_', '-');
   flag = "--" + flag;
-  bool has_flag = false;
-  for (const CLI::Option* opt : command->get_options())
-    if (opt->check_name(flag)) has_flag = true;
+  for (const CLI::Option* opt : command.get_options())
+    if (opt->check_name(flag)) return flag;
+  return {};
+}
+
+}  // namespace
+
+std::string message_with_flag(const InvalidParameter& e, const CLI::App* command) {
+  std::string what = e.what();
+  if (command == nullptr) return what;
+  const std::string flag = flag_of(e.name(), *command);
+  if (flag.empty()) return what;
+  // A bound named after another parameter ("(tau_min, inf)") is written as that parameter's flag too.
+  const std::size_t allowed_at = what.rfind(e.allowed());
+  if (allowed_at != std::string::npos) {
+    std::string allowed, word;
+    const auto flush = [&] {
+      const std::string other = word.find('_') != std::string::npos ? flag_of(word, *command) : std::string();
+      allowed += other.empty() ? word : other;
+      word.clear();
+    };
+    for (const char ch : e.allowed()) {
+      if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') {
+        word += ch;
+      } else {
+        flush();
+        allowed += ch;
+      }
+    }
+    flush();
+    what.replace(allowed_at, e.allowed().size(), allowed);
+  }
   // The form of CLI11's own errors: "--flag: message".
-  return has_flag ? flag + ": " + what : what;
+  return flag + ": " + what;
 }
 
 void prepare_output_directory(const std::string& dir) {

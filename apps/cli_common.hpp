@@ -10,12 +10,32 @@
 
 namespace roughcool::app {
 
-/// --eps --mu --beta0 --beta-min --q. mu accepts "inf".
+/// Which material options a command has (a command that sweeps one of them, or does not use it, leaves it out).
+enum MaterialField : unsigned {
+  material_eps = 1,
+  material_mu = 2,
+  material_beta0 = 4,
+  material_beta_min = 8,
+  material_q = 16,
+  material_all = 31,
+};
+
+/// --eps --mu --beta0 --beta-min --q, one help text each for every command. mu accepts "inf".
 struct MaterialOptions {
   Material m;
-  void add_to(CLI::App& cmd);
+  void add_to(CLI::App& cmd, unsigned fields = material_all);
   /// Validated material (throws InvalidParameter).
   Material get() const;
+};
+
+/// --tau-min --tau-max --points: log-spaced output times, the same three options in every command that has them.
+struct TimeGridOptions {
+  double tau_min = 1e-3, tau_max = 1e6;
+  int points = 61;
+  /// The three options, for a command that offers another way of giving the times (excludes).
+  std::vector<CLI::Option*> add_to(CLI::App& cmd);
+  /// log_spaced(tau_min, tau_max, points); InvalidParameter from the library when they do not make a grid.
+  std::vector<double> grid() const;
 };
 
 /// --json and -o/--out FILE (with `table`): where the result goes and in which form.
@@ -58,8 +78,6 @@ CLI::Option* add_enum_option(CLI::App& cmd, const std::string& flag, E& value, c
       ->check(enum_value<E>(flag.substr(flag.find_first_not_of('-'))))
       ->default_str(std::string(enum_name(value)));
 }
-/// Strictly increasing, finite list.
-void require_increasing(const std::string& name, const std::vector<double>& values);
 /// Every option that takes a value refuses an empty one ("--eps ''" would otherwise read as 0, "-o ''" as stdout).
 /// Call once after all subcommands are set up.
 void refuse_empty_values(CLI::App& app);

@@ -18,32 +18,15 @@ struct CoolArgs {
   OutputOptions output;
   double T0 = 1.0, R0 = 0.0;
   std::vector<double> tau;
-  double tau_min = 1e-3, tau_max = 1e6;
-  int points = 61;
+  TimeGridOptions grid;
   CoolingOptions cooling;
 };
 
 void run_cool(const CoolArgs& a) {
   const Material m = a.material.get();
-  require_range("T0", a.T0, 1e-300, 1e300, "(0, inf)");
-  if (!(a.T0 > 0)) throw InvalidParameter("T0", "(0, inf)", a.T0);
-  require_range("R0", a.R0, 0.0, 1e300, "[0, inf)");
+  // T0, R0, the tolerances and the times are checked by the library (cool, log_spaced), once.
   const CoolingOptions& o = a.cooling;
-  require_range("rtol", o.rtol, 1e-15, 0.5, "[1e-15, 0.5]");
-  require_range("atol", o.atol, 0.0, 0.5, "[0, 0.5] (0 = derived from rtol)");
-  if (!(o.rk4_step > 0) || !std::isfinite(o.rk4_step)) throw InvalidParameter("rk4-step", "(0, inf)", o.rk4_step);
-  std::vector<double> taus = a.tau;
-  if (taus.empty()) {
-    require_range("tau-max", a.tau_max, 0.0, 1e300, "(0, inf)");
-    if (!(a.tau_max > 0)) throw InvalidParameter("tau-max", "(0, inf)", a.tau_max);
-    if (a.points < 2) throw InvalidParameter("points", "an integer >= 2", a.points);
-    require_range("tau-min", a.tau_min, 0.0, a.tau_max, "(0, tau-max)");
-    if (!(a.tau_min > 0 && a.tau_min < a.tau_max)) throw InvalidParameter("tau-min", "(0, tau-max)", a.tau_min);
-    taus = log_spaced(a.tau_min, a.tau_max, a.points);
-  } else {
-    require_increasing("tau", taus);
-    if (taus.front() < 0) throw InvalidParameter("tau", "values >= 0", taus.front());
-  }
+  const std::vector<double> taus = a.tau.empty() ? a.grid.grid() : a.tau;
 
   const auto t0 = std::chrono::steady_clock::now();
   const CoolingResult r = cool(m, a.T0, a.R0, taus, o);
@@ -91,9 +74,7 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
                                                 "the log-spaced grid of --tau-min, --tau-max, --points)")
                   ->delimiter(',');
   // The explicit times and the grid are two ways of giving the same thing: both at once is refused.
-  tau->excludes(c->add_option("--tau-max", args->tau_max, "last output time of the log-spaced grid")->capture_default_str());
-  tau->excludes(c->add_option("--tau-min", args->tau_min, "first output time of the log-spaced grid")->capture_default_str());
-  tau->excludes(c->add_option("--points", args->points, "number of log-spaced output times")->capture_default_str());
+  for (CLI::Option* grid_option : args->grid.add_to(*c)) tau->excludes(grid_option);
   add_enum_option(*c, "--method", args->cooling.method, "integrator");
   c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R")->capture_default_str();
   c->add_option("--atol", args->cooling.atol,

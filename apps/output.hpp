@@ -16,6 +16,12 @@ struct Table {
   std::vector<std::vector<double>> rows;
 };
 
+/// The result of a command whose output is one table, and what made it.
+struct TableResult {
+  Table table;
+  Provenance meta;
+};
+
 /// Writes a table as CSV (metadata as leading '#' lines, one header row) or as a JSON object.
 /// With a file name the text goes to FILE.tmp and is renamed into place, so nothing half-written is left.
 void write_table(const Provenance& meta, const Table& table, bool as_json, const std::string& file);
@@ -23,6 +29,11 @@ void write_table(const Provenance& meta, const Table& table, bool as_json, const
 std::string json_text(const Provenance& meta, const nlohmann::ordered_json& result);
 /// Writes text to FILE atomically, or to standard output when FILE is empty.
 void write_output(const std::string& file, const std::string& text);
+/// The write step of a command whose result is one table: CSV or (--json) JSON, to stdout or -o FILE.
+template <class Args>
+void write_table_result(const TableResult& r, const Args& a) {
+  write_table(r.meta, r.table, a.output.json, a.output.out_file);
+}
 /// Prints one JSON object {"meta": ..., key: value ...} on stdout.
 void print_json(const Provenance& meta, const nlohmann::ordered_json& result);
 /// --json of the simulation commands: {"meta", "file", "columns", "final": last row} on stdout.

@@ -4,3 +4,5 @@ roughcool_cli_test(fig7_empty_range 2 "tau-min" fig7 --tau-min 10 --tau-max 1)
 roughcool_cli_test(fig7_no_single_mu 2 "--mu" fig7 --mu 0.5)
 # An empty value was read as 0 (exit 0): it must be refused, naming the option.
 roughcool_cli_test(fig7_empty_mu_list_refused 2 "--mu-list: an empty value is not allowed" fig7 --mu-list <empty>)
+# rtol was [1e-15, 0.5] here and (0, 1) in the library: the library's range is the one.
+roughcool_cli_test(fig7_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\(0, 1\\)" fig7 --rtol 1 --points 3)
