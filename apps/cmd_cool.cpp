@@ -13,7 +13,7 @@
 namespace roughcool::app {
 namespace {
 
-struct CoolArgs {
+struct CoolArgs : CommandArgs {
   MaterialOptions material;
   OutputOptions output;
   double T0 = 1.0, R0 = 0.0;
@@ -22,7 +22,14 @@ struct CoolArgs {
   CoolingOptions cooling;
 };
 
-void run_cool(const CoolArgs& a) {
+struct CoolResult {
+  TableResult output;
+  Material material;
+  CoolingResult cooling;
+  double seconds = 0;  ///< wall time of the integration
+};
+
+CoolResult run_cool(const CoolArgs& a) {
   const Material m = a.material.get();
   // T0, R0, the tolerances and the times are checked by the library (cool, log_spaced), once.
   const CoolingOptions& o = a.cooling;
@@ -32,7 +39,8 @@ void run_cool(const CoolArgs& a) {
   const CoolingResult r = cool(m, a.T0, a.R0, taus, o);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  Provenance meta = Provenance::for_command("cool");
+  CoolResult result{{{{"tau", "T", "R", "R_over_T"}, {}}, Provenance::for_command("cool")}, m, r, seconds};
+  Provenance& meta = result.output.meta;
   meta.material(m)
       .set("T0", a.T0)
       .set("R0", a.R0)
@@ -46,27 +54,29 @@ void run_cool(const CoolArgs& a) {
       .set("steps", r.stats.steps)
       .set("rhs_evals", r.stats.rhs_evals);
   if (o.method == OdeMethod::rk4) meta.set("rk4_step", o.rk4_step);
-  Table t;
-  t.columns = {"tau", "T", "R", "R_over_T"};
-  for (const auto& p : r.points) t.rows.push_back({p.tau, p.T, p.R, p.R / p.T});
-  write_table(meta, t, a.output.json, a.output.out_file);
+  for (const auto& p : r.points) result.output.table.rows.push_back({p.tau, p.T, p.R, p.R / p.T});
+  return result;
+}
+
+void write_cool(const CoolResult& result, const CoolArgs& a) {
+  write_table_result(result.output, a);
   if (!a.output.out_file.empty()) {
+    const Material& m = result.material;
+    const CoolingResult& r = result.cooling;
+    const CoolingOptions& o = a.cooling;
     const auto& last = r.points.back();
     std::cerr << fmt::format(
         "roughcool cool: eps={} mu={} beta0={} | model {} ({}), {} steps, {:.3g} ms\n"
         "  tau = {:.4g}: T = {:.6e}, R = {:.6e}, R/T = {:.6g}\n  wrote {} rows to {}\n",
         m.eps, m.mu, m.beta0, enum_name(r.model),
-        r.model == CoolingModel::smooth ? "exact" : enum_name(o.method), r.stats.steps, seconds * 1e3, last.tau,
-        last.T, last.R, last.R / last.T, t.rows.size(), a.output.out_file);
+        r.model == CoolingModel::smooth ? "exact" : enum_name(o.method), r.stats.steps, result.seconds * 1e3,
+        last.tau, last.T, last.R, last.R / last.T, r.points.size(), a.output.out_file);
   }
 }
 
-const RegisterCommand reg{"cool", [](CLI::App& parent) {
-  auto args = std::make_shared<CoolArgs>();
-  auto* c = parent.add_subcommand(
-      "cool",
-      "Cooling curves T(tau), R(tau) of the homogeneous cooling state (Eq. 18): T = T_tr/T_tr(0), "
-      "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Defaults: the paper's Fig. 2 (eps = 0.9, mu = 0.5, beta0 = 0.5).");
+void add_cool_options(CLI::App& cmd, CoolArgs& a) {
+  CLI::App* c = &cmd;
+  CoolArgs* args = &a;
   args->material.add_to(*c);
   c->add_option("--T0", args->T0, "initial translational temperature T(0) (units of T_tr(0)), > 0")->capture_default_str();
   c->add_option("--R0", args->R0, "initial rotational temperature R(0) = T_rot(0)/T_tr(0), >= 0")->capture_default_str();
@@ -87,8 +97,13 @@ const RegisterCommand reg{"cool", [](CLI::App& parent) {
                   "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "
                   "a-priori error bound meets --rtol)");
   args->output.add_to(*c);
-  c->callback([args] { run_cool(*args); });
-}};
+}
+
+const RegisterCommand reg = command<CoolArgs, CoolResult>(
+    "cool",
+    "Cooling curves T(tau), R(tau) of the homogeneous cooling state (Eq. 18): T = T_tr/T_tr(0), "
+    "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Defaults: the paper's Fig. 2 (eps = 0.9, mu = 0.5, beta0 = 0.5).",
+    add_cool_options, run_cool, write_cool);
 
 }  // namespace
 }  // namespace roughcool::app

@@ -12,13 +12,20 @@
 namespace roughcool::app {
 namespace {
 
-struct DeriveArgs {
+struct DeriveArgs : CommandArgs {
   MaterialOptions material;
   OutputOptions output;
   compare::DerivationOptions options;
 };
 
-void run_derive(const DeriveArgs& a) {
+struct DeriveResult {
+  Material material;
+  std::vector<compare::DerivationStep> steps;
+  Provenance meta;
+  int failed = 0;  ///< steps outside their tolerance
+};
+
+DeriveResult run_derive(const DeriveArgs& a) {
   const Material m = a.material.get();
   require_range("ratio", a.options.ratio, 0.0, 1e12, "[0, 1e12]");
   if (a.options.samples < 1000) throw InvalidParameter("samples", "an integer >= 1000", double(a.options.samples));
@@ -27,6 +34,11 @@ void run_derive(const DeriveArgs& a) {
   meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
   int failed = 0;
   for (const auto& s : steps) failed += s.passed ? 0 : 1;
+  return {m, steps, meta, failed};
+}
+
+void write_derive(const DeriveResult& r, const DeriveArgs& a) {
+  const auto& [m, steps, meta, failed] = r;
   std::string text;
   if (a.output.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
@@ -54,22 +66,22 @@ void run_derive(const DeriveArgs& a) {
   if (failed > 0) throw SolverFailure(fmt::format("{} derivation step(s) outside their tolerance", failed));
 }
 
-const RegisterCommand reg{"derive", [](CLI::App& parent) {
-  auto args = std::make_shared<DeriveArgs>();
-  auto* c = parent.add_subcommand(
-      "derive",
-      "Walk through the derivation of the HCS equations (collision rule -> Gaussian average -> Eq. 18 -> small-mu "
-      "expansion -> asymptotic ratio -> mu2, mu1), checking every step numerically by two independent routes. "
-      "Prints a Markdown table (or --json); exits 1 if any step fails.");
-  args->material.add_to(*c);
-  c->add_option("--ratio", args->options.ratio, "R/T of the state at which the rates are compared")->capture_default_str();
-  c->add_option("--samples", args->options.samples, "Monte Carlo pairs")
+void add_derive_options(CLI::App& c, DeriveArgs& a) {
+  a.material.add_to(c);
+  c.add_option("--ratio", a.options.ratio, "R/T of the state at which the rates are compared")->capture_default_str();
+  c.add_option("--samples", a.options.samples, "Monte Carlo pairs")
       ->transform(count_in_range("samples", 1, 1e10))
       ->capture_default_str();
-  c->add_option("--seed", args->options.seed, "Monte Carlo seed")->check(seed_value("seed"))->capture_default_str();
-  args->output.add_to(*c);
-  c->callback([args] { run_derive(*args); });
-}};
+  c.add_option("--seed", a.options.seed, "Monte Carlo seed")->check(seed_value("seed"))->capture_default_str();
+  a.output.add_to(c);
+}
+
+const RegisterCommand reg = command<DeriveArgs, DeriveResult>(
+    "derive",
+    "Walk through the derivation of the HCS equations (collision rule -> Gaussian average -> Eq. 18 -> small-mu "
+    "expansion -> asymptotic ratio -> mu2, mu1), checking every step numerically by two independent routes. "
+    "Prints a Markdown table (or --json); exits 1 if any step fails.",
+    add_derive_options, run_derive, write_derive);
 
 }  // namespace
 }  // namespace roughcool::app

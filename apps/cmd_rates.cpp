@@ -35,7 +35,7 @@ struct roughcool::EnumNames<roughcool::app::RateMethod> {
 namespace roughcool::app {
 namespace {
 
-struct RatesArgs {
+struct RatesArgs : CommandArgs {
   MaterialOptions material;
   OutputOptions output;
   double T = 1.0, R = 0.0;
@@ -45,7 +45,13 @@ struct RatesArgs {
   double kappa = 0.0;
 };
 
-void run_rates(const RatesArgs& a) {
+struct RatesResult {
+  Provenance meta;
+  double alpha = 0, dT = 0, dR = 0, dlnT = 0, aT = 0, aR = 0;
+  nlohmann::ordered_json std_error;  ///< montecarlo only
+};
+
+RatesResult run_rates(const RatesArgs& a) {
   const Material m = a.material.get();
   require_range("T", a.T, 0.0, 1e300, "(0, inf)");
   if (!(a.T > 0.0)) throw InvalidParameter("T", "(0, inf)", a.T);
@@ -110,7 +116,11 @@ void run_rates(const RatesArgs& a) {
   }
   if (!std::isfinite(aT) || !std::isfinite(aR))
     throw SolverFailure(fmt::format("rates: non-finite result a_T = {}, a_R = {}", aT, aR));
+  return {meta, alpha, dT, dR, dlnT, aT, aR, std_error};
+}
 
+void write_rates(const RatesResult& r, const RatesArgs& a) {
+  const auto& [meta, alpha, dT, dR, dlnT, aT, aR, std_error] = r;
   if (a.output.json) {
     nlohmann::ordered_json j;
     j["dT_dtau"] = json_number(dT);
@@ -126,19 +136,14 @@ void run_rates(const RatesArgs& a) {
   t.rows.push_back({a.T, a.R, alpha, dT, dR, dlnT, aT, aR});
   if (!std_error.empty()) {
     t.columns.insert(t.columns.end(), {"se_dT_dtau", "se_dR_dtau"});
-    t.rows.back().insert(t.rows.back().end(), {std_error["dT_dtau"].get<double>(), std_error["dR_dtau"].get<double>()});
+    t.rows.back().insert(t.rows.back().end(), {std_error.at("dT_dtau").get<double>(), std_error.at("dR_dtau").get<double>()});
   }
   write_table(meta, t, false, a.output.out_file);
 }
 
-const RegisterCommand reg{"rates", [](CLI::App& parent) {
-  auto args = std::make_shared<RatesArgs>();
-  auto* c = parent.add_subcommand(
-      "rates",
-      "Cooling rates of the homogeneous cooling state at one state (T, R): dT/dtau = T^{3/2} a_T(alpha) and "
-      "dR/dtau = T^{3/2} a_R(alpha), alpha = R/(q T), Eq. (18) extended by the beta_min floor. T = T_tr/T_tr(0), "
-      "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Three independent methods: the closed form, quadrature of the "
-      "collision integral over Maxwellians, and Monte Carlo with the raw collision rule.");
+void add_rates_options(CLI::App& cmd, RatesArgs& a) {
+  CLI::App* c = &cmd;
+  RatesArgs* args = &a;
   args->material.add_to(*c);
   c->add_option("--T", args->T, "translational temperature T = T_tr/T_tr(0), > 0")->capture_default_str();
   c->add_option("--R", args->R, "rotational temperature R = T_rot/T_tr(0), >= 0")->capture_default_str();
@@ -158,8 +163,15 @@ const RegisterCommand reg{"rates", [](CLI::App& parent) {
                 "at T_tr(0) = 1; 0 = pure Coulomb friction")
       ->capture_default_str();
   args->output.add_to(*c);
-  c->callback([args] { run_rates(*args); });
-}};
+}
+
+const RegisterCommand reg = command<RatesArgs, RatesResult>(
+    "rates",
+    "Cooling rates of the homogeneous cooling state at one state (T, R): dT/dtau = T^{3/2} a_T(alpha) and "
+    "dR/dtau = T^{3/2} a_R(alpha), alpha = R/(q T), Eq. (18) extended by the beta_min floor. T = T_tr/T_tr(0), "
+    "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Three independent methods: the closed form, quadrature of the "
+    "collision integral over Maxwellians, and Monte Carlo with the raw collision rule.",
+    add_rates_options, run_rates, write_rates);
 
 }  // namespace
 }  // namespace roughcool::app

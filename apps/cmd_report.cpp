@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 
 #include <iostream>
 
@@ -39,7 +40,7 @@ Material scene_material(Scene scene) {
   return {};
 }
 
-struct ReportArgs {
+struct ReportArgs : CommandArgs {
   MaterialOptions material;
   compare::ReportConfig config;
   Scene scene = Scene::fig2;
@@ -47,13 +48,18 @@ struct ReportArgs {
   bool json = false;
 };
 
-void run_report(ReportArgs& a, const CLI::App& cmd) {
+// The report's library writes its directory (tables, plots, report.md) as it runs; what is left is the summary.
+struct ReportResult {
+  std::shared_ptr<compare::Report> report;
+};
+
+ReportResult run_report(const ReportArgs& a) {
   Material m = scene_material(a.scene);
   const std::string scene(enum_name(a.scene));
   // Explicit material options override the scene, and the title says so: the run is no longer the paper's scene.
   std::string changed;
   const auto override_with = [&](const char* flag, double& field, double value) {
-    if (cmd.count(flag) == 0) return;
+    if (!a.was_given(flag)) return;
     field = value;
     changed += fmt::format("{}{} = {}", changed.empty() ? " with " : ", ", flag + 2, value);
   };
@@ -63,13 +69,20 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
   override_with("--beta-min", m.beta_min, a.material.m.beta_min);
   override_with("--q", m.q, a.material.m.q);
   validate(m);
-  auto& c = a.config;
+  compare::ReportConfig c = a.config;
   c.material = m;
   c.scene = scene + changed;
   c.plots = !a.no_plots;
   if (c.out_dir.empty()) c.out_dir = "report-" + scene;
-  compare::Report report(c);
-  report.run();
+  auto report = std::make_shared<compare::Report>(c);
+  report->run();
+  return {report};
+}
+
+void write_report(const ReportResult& r, const ReportArgs& a) {
+  const compare::Report& report = *r.report;
+  const compare::ReportConfig& c = report.config();
+  const Material& m = c.material;
   const auto& last = report.comparison().back();
   if (a.json) {
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
@@ -97,14 +110,9 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
       report.collisions(), report.simulation_seconds(), c.out_dir);
 }
 
-const RegisterCommand reg{"report", [](CLI::App& parent) {
-  auto args = std::make_shared<ReportArgs>();
-  auto* c = parent.add_subcommand(
-      "report",
-      "Theory against simulation for a scene of the paper: the HCS cooling curve (Eq. 18) and asymptotic state "
-      "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
-      "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
-      "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.");
+void add_report_options(CLI::App& cmd, ReportArgs& a) {
+  CLI::App* c = &cmd;
+  ReportArgs* args = &a;
   add_enum_option(*c, "--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)");
   args->material.add_to(*c);
   c->add_option("--N", args->config.N, "particles per replica")
@@ -131,8 +139,15 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
   c->add_flag("--json", args->json, "print one JSON object on stdout (parameters, version, key results) "
                                     "instead of the summary");
   c->add_flag("--no-plots", args->no_plots, "write the gnuplot scripts but do not run gnuplot");
-  c->callback([args, c] { run_report(*args, *c); });
-}};
+}
+
+const RegisterCommand reg = command<ReportArgs, ReportResult>(
+    "report",
+    "Theory against simulation for a scene of the paper: the HCS cooling curve (Eq. 18) and asymptotic state "
+    "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
+    "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
+    "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.",
+    add_report_options, run_report, write_report);
 
 }  // namespace
 }  // namespace roughcool::app
