@@ -14,7 +14,7 @@
 namespace roughcool::app {
 namespace {
 
-struct DsmcCliOptions {
+struct DsmcArgs : CommandArgs {
   MaterialOptions mat;
   sim::DsmcParams p;
   sim::RunOptions run;
@@ -25,7 +25,14 @@ struct DsmcCliOptions {
   std::size_t N = 20000;
 };
 
-void run_dsmc_cmd(DsmcCliOptions& o) {
+// The simulation library writes the snapshots as it runs; the series is written by write_dsmc.
+struct DsmcResult {
+  TableResult series;
+  std::string file;  ///< OUT/series.csv
+};
+
+DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
+  DsmcArgs o = args;
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
@@ -62,15 +69,14 @@ void run_dsmc_cmd(DsmcCliOptions& o) {
   meta.set("collisions", coll);
 
   const Table t = series_table(results, meta);
-  write_series(meta, t, (std::filesystem::path(o.run.dir) / "series.csv").string(), o.json);
+  return {{t, meta}, (std::filesystem::path(o.run.dir) / "series.csv").string()};
 }
 
-RegisterCommand reg{"dsmc", [](CLI::App& parent) {
-  auto o = std::make_shared<DsmcCliOptions>();
-  auto* c = parent.add_subcommand(
-      "dsmc", "direct simulation Monte Carlo of the spatially homogeneous Boltzmann-Enskog equation of rough "
-              "spheres: free cooling from a Maxwellian without positions (no clustering, exact molecular chaos, "
-              "non-Gaussian velocities allowed); writes OUT/series.csv");
+void write_dsmc(const DsmcResult& r, const DsmcArgs& a) { write_series(r.series.meta, r.series.table, r.file, a.json); }
+
+void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
+  CLI::App* c = &cmd;
+  DsmcArgs* o = &args;
   o->mat.add_to(*c);
   c->add_option("--N", o->N, "number of simulated particles (>= 2); statistical errors scale as 1/sqrt(N)")
       ->transform(count_in_range("N", 2))
@@ -98,8 +104,14 @@ RegisterCommand reg{"dsmc", [](CLI::App& parent) {
   c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
   c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
   c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
-  c->callback([o] { run_dsmc_cmd(*o); });
-}};
+}
+
+const RegisterCommand reg = command<DsmcArgs, DsmcResult>(
+    "dsmc",
+    "direct simulation Monte Carlo of the spatially homogeneous Boltzmann-Enskog equation of rough spheres: free "
+    "cooling from a Maxwellian without positions (no clustering, exact molecular chaos, non-Gaussian velocities "
+    "allowed); writes OUT/series.csv",
+    add_dsmc_options, run_dsmc_cmd, write_dsmc);
 
 }  // namespace
 }  // namespace roughcool::app

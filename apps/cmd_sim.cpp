@@ -17,6 +17,14 @@
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
 
+// The names of the event queues on the command line (the enum is the simulator's).
+template <>
+struct roughcool::EnumNames<roughcool::sim::QueueKind> {
+  static constexpr std::string_view parameter = "queue";
+  static constexpr std::array table{EnumName{sim::QueueKind::calendar, "calendar"},
+                                    EnumName{sim::QueueKind::binary_heap, "heap"}};
+};
+
 namespace roughcool::app {
 namespace {
 
@@ -28,7 +36,6 @@ struct SimOptions {
   int replicas = 1;
   int threads = 0;
   bool json = false;
-  std::string queue = "calendar";
   std::size_t N = 3250;
 };
 
@@ -85,7 +92,6 @@ void run_sim(SimOptions& o) {
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
-  if (o.queue == "heap") o.p.queue = sim::QueueKind::binary_heap;
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
@@ -106,7 +112,7 @@ void run_sim(SimOptions& o) {
       .set("equilibration_collisions_per_particle", o.p.equilibration)
       .set("epoch_collisions_per_particle", o.p.epoch)
       .set("collapse_ratio", o.p.collapse_ratio)
-      .set("queue", o.queue)
+      .set("queue", std::string(enum_name(o.p.queue)))
       .set("tau_max", o.run.tau_max)
       .set("points_per_decade", o.run.points_per_decade)
       .set("tau_first", o.run.tau_first)
@@ -234,9 +240,7 @@ RegisterCommand reg{"sim", [](CLI::App& parent) {
       ->capture_default_str();
   c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
   c->add_flag("--resume", o->run.resume, "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run)");
-  c->add_option("--queue", o->queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)")
-      ->check(CLI::IsMember({"calendar", "heap"}))
-      ->capture_default_str();
+  add_enum_option(*c, "--queue", o->p.queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)");
   c->callback([o] { run_sim(*o); });
 }};
 

@@ -2,3 +2,5 @@
 roughcool_cli_test(sim_json 0 "\"final\":\\[" sim --N 200 --tau-max 0.5 --json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_json)
 roughcool_cli_test(sim_seed_negative 2 "seed = -1 is out of range" sim --seed -1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_seed)
 roughcool_cli_test(sim_N_scientific 0 "\"N\":100," sim --N 1e2 --tau-max 0.1 --json --out ${CMAKE_CURRENT_BINARY_DIR}/cli_N_1e2)
+# --queue is an enum option like every other: an unknown name lists the allowed ones.
+roughcool_cli_test(sim_unknown_queue_lists_names 2 "--queue: queue = list is out of range: allowed calendar or heap" sim --queue list --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_bad_queue)
