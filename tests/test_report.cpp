@@ -11,6 +11,11 @@
 
 using namespace roughcool;
 
+namespace {
+// Scratch directories in the build tree (the tests run in their build directory), never a fixed /tmp path.
+std::string scratch(const char* name) { return (std::filesystem::current_path() / name).string(); }
+}  // namespace
+
 TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and writes everything") {
   compare::ReportConfig c;
   c.N = 2000;
@@ -19,7 +24,7 @@ TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and 
   c.dsmc_N = 4000;
   c.threads = 1;
   c.plots = false;
-  c.out_dir = (std::filesystem::temp_directory_path() / "roughcool_test_report").string();
+  c.out_dir = scratch("roughcool_test_report");
   std::filesystem::remove_all(c.out_dir);
   compare::Report r(c);
   r.run();
@@ -46,7 +51,7 @@ TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and 
 
 TEST_CASE("report: bad configuration is rejected") {
   compare::ReportConfig c;
-  c.out_dir = (std::filesystem::temp_directory_path() / "roughcool_test_report_bad").string();
+  c.out_dir = scratch("roughcool_test_report_bad");
   c.replicas = 0;
   CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
   c.replicas = 1;
@@ -55,4 +60,29 @@ TEST_CASE("report: bad configuration is rejected") {
   c.tau_max = 1;
   c.out_dir = "/proc/forbidden/report";
   CHECK_THROWS_AS(compare::Report(c), InputError);
+}
+
+TEST_CASE("report: more histogram bins than the documented limit are refused, naming the parameter") {
+  compare::ReportConfig c;
+  c.out_dir = scratch("roughcool_test_report_bins");
+  std::filesystem::remove_all(c.out_dir);
+  c.histogram_bins = compare::max_histogram_bins + 1;
+  try {
+    compare::Report r(c);
+    FAIL("no exception");
+  } catch (const InvalidParameter& e) {
+    CHECK(e.name() == "histogram_bins");
+  }
+  c.histogram_bins = compare::max_histogram_bins;
+  CHECK_NOTHROW(compare::Report(c));
+  std::filesystem::remove_all(c.out_dir);
+}
+
+TEST_CASE("report: a simulation parameter out of range is refused before the output directory is made") {
+  compare::ReportConfig c;
+  c.out_dir = scratch("roughcool_test_report_phi");
+  std::filesystem::remove_all(c.out_dir);
+  c.phi = 0.9;  // above the densest simple-cubic lattice start (pi/6)
+  CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
+  CHECK_FALSE(std::filesystem::exists(c.out_dir));
 }

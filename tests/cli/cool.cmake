@@ -26,7 +26,7 @@ roughcool_cli_test(cool_empty_out_refused 2 "--out: an empty value is not allowe
 # --tau and the log-spaced grid together: --tau-max was ignored; both options must be named.
 roughcool_cli_test(cool_tau_with_tau_max_refused 2 "--tau excludes --tau-max" cool --tau 1,2 --tau-max 5)
 # Grid values printed as 0.0050000000000000001: the shortest form that reads back to the same double.
-roughcool_cli_test(cool_grid_value_shortest 0 "\n0\\.005,[0-9]" cool --tau 0.005,0.01)
+roughcool_cli_test(cool_grid_value_shortest 0 "^0\\.005,[0-9]" cool --tau 0.005,0.01)
 # A file that cannot be written was reported without the operating system's reason.
 roughcool_cli_test(cool_unwritable_output_names_reason 2 "cannot write output file '/nonexistent-dir/x.csv': No such file or directory" cool --points 3 -o /nonexistent-dir/x.csv)
 # rtol was [1e-15, 0.5] here and (0, 1) in the library: the library's range is the one.
