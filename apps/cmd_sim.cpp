@@ -28,7 +28,7 @@ struct roughcool::EnumNames<roughcool::sim::QueueKind> {
 namespace roughcool::app {
 namespace {
 
-struct SimOptions {
+struct SimArgs : CommandArgs {
   MaterialOptions mat;
   sim::Params p;
   sim::RunOptions run;
@@ -88,7 +88,17 @@ void record_end(Provenance& m, const sim::RunResult& r) {
   m.set("stopped_by", "inelastic collapse").set("stopped_at_tau", r.stopped_at_tau).set("stop_message", r.stop_message);
 }
 
-void run_sim(SimOptions& o) {
+// The simulation library writes checkpoints and snapshots as it runs (and, through on_checkpoint, the rows so far);
+// the finished series are written by write_sim.
+struct SimResult {
+  std::vector<sim::RunResult> results;
+  Provenance meta;
+  std::exception_ptr collapse;  ///< rethrown after the files are written (exit 1, its one message on stderr)
+  std::string collapse_message;
+};
+
+SimResult run_sim(const SimArgs& args) {
+  SimArgs o = args;
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
@@ -159,7 +169,12 @@ void run_sim(SimOptions& o) {
     tce += r.tc_elastic;
   }
   meta.set("collisions", coll).set("tc_elastic_collisions", tce);
+  return {results, meta, collapse, collapse_message};
+}
 
+void write_sim(const SimResult& result, const SimArgs& o) {
+  const auto& [results, run_meta, collapse, collapse_message] = result;
+  Provenance meta = run_meta;
   if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
       Provenance mk = meta;
@@ -189,11 +204,9 @@ void run_sim(SimOptions& o) {
   if (collapse) std::rethrow_exception(collapse);
 }
 
-RegisterCommand reg{"sim", [](CLI::App& parent) {
-  auto o = std::make_shared<SimOptions>();
-  auto* c = parent.add_subcommand(
-      "sim", "event-driven simulation of a freely cooling gas of rough spheres (paper protocol, Sec. 3.2): lattice "
-             "start, equilibration as elastic smooth spheres, switch to (eps, mu, beta0), time series of T and R");
+void add_sim_options(CLI::App& cmd, SimArgs& args) {
+  CLI::App* c = &cmd;
+  SimArgs* o = &args;
   o->mat.add_to(*c);
   c->add_option("--N", o->N, "number of spheres (>= 2; the box must be at least 5 diameters wide: N >= 25 at phi = 0.101)")
       ->transform(count_in_range("N", 2))
@@ -241,8 +254,13 @@ RegisterCommand reg{"sim", [](CLI::App& parent) {
   c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
   c->add_flag("--resume", o->run.resume, "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run)");
   add_enum_option(*c, "--queue", o->p.queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)");
-  c->callback([o] { run_sim(*o); });
-}};
+}
+
+const RegisterCommand reg = command<SimArgs, SimResult>(
+    "sim",
+    "event-driven simulation of a freely cooling gas of rough spheres (paper protocol, Sec. 3.2): lattice start, "
+    "equilibration as elastic smooth spheres, switch to (eps, mu, beta0), time series of T and R",
+    add_sim_options, run_sim, write_sim);
 
 }  // namespace
 }  // namespace roughcool::app
