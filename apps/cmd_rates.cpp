@@ -16,7 +16,7 @@
 namespace roughcool::app {
 namespace {
 
-// More pairs than this would run for minutes without a sign of progress.
+// More pairs than this would run for several minutes without a sign of progress (1e7 pairs: about 2 s).
 constexpr double max_montecarlo_samples = 1e9;
 
 enum class RateMethod { closed, quadrature, montecarlo };
@@ -151,7 +151,7 @@ void add_rates_options(CLI::App& cmd, RatesArgs& a) {
                   "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
                   "(sampled pairs, with standard errors)");
   c->add_option("--samples", args->samples,
-                fmt::format("montecarlo: number of sampled colliding pairs, at most {:g} (about a minute)",
+                fmt::format("montecarlo: number of sampled colliding pairs, at most {:g} (1e7 take about 2 s on one core)",
                             max_montecarlo_samples))
       ->transform(count_in_range("samples", 2, max_montecarlo_samples))
       ->capture_default_str();
