@@ -7,9 +7,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "roughcool/theory/cooling.hpp"
@@ -154,19 +151,6 @@ std::string message_with_flag(const InvalidParameter& e, const CLI::App* command
   }
   // The form of CLI11's own errors: "--flag: message".
   return flag + ": " + what;
-}
-
-void prepare_output_directory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(fmt::format("cannot create output directory '{}'", dir));
-  const std::string probe = (std::filesystem::path(dir) / ".roughcool-write-test.tmp").string();
-  {
-    std::ofstream out(probe);
-    if (!(out << "x")) throw InputError(fmt::format("output directory '{}' is not writable", dir));
-  }
-  std::remove(probe.c_str());
 }
 
 }  // namespace roughcool::app

@@ -84,7 +84,5 @@ void refuse_empty_values(CLI::App& app);
 /// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
 /// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
 std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);
-/// Creates `dir` if needed and checks that a file can be written there; InputError otherwise.
-void prepare_output_directory(const std::string& dir);
 
 }  // namespace roughcool::app

@@ -40,7 +40,7 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
-  prepare_output_directory(o.run.dir);
+  create_output_directory(o.run.dir);
 
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
 

@@ -105,7 +105,7 @@ SimResult run_sim(const SimArgs& args) {
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
-  prepare_output_directory(o.run.dir);
+  create_output_directory(o.run.dir);
 
   Provenance meta = Provenance::for_command("sim");
   meta.material(o.p.material)

@@ -67,3 +67,16 @@ TEST_CASE("a directory in the way is an InputError with the operating system's r
                     Catch::Contains("cannot write output file") && Catch::Contains("Is a directory"));
   CHECK_FALSE(fs::exists(p.string() + ".tmp"));
 }
+
+TEST_CASE("an output directory is created with its parents, and a file in the way is named with the reason") {
+  const fs::path dir = scratch("made") / "a" / "b";
+  create_output_directory(dir.string());
+  CHECK(fs::is_directory(dir));
+  CHECK(fs::is_empty(dir));  // the probe file is removed
+  const fs::path file = scratch("a-file");
+  write_file_atomically(file.string(), "x");
+  CHECK_THROWS_WITH(create_output_directory(file.string()),
+                    "cannot create output directory '" + file.string() + "': Not a directory");
+  CHECK_THROWS_WITH(create_output_directory((file / "sub").string()),
+                    Catch::StartsWith("cannot create output directory '" + (file / "sub").string() + "': "));
+}

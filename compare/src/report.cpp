@@ -41,9 +41,7 @@ Report::Report(ReportConfig config) : c_(std::move(config)) {
   if (!(c_.histogram_bins >= 1 && c_.histogram_bins <= max_histogram_bins))
     throw InvalidParameter("histogram_bins", fmt::format("an integer in [1, {}]", max_histogram_bins), c_.histogram_bins);
   if (c_.out_dir.empty()) throw InvalidParameter("out_dir", "a directory name", "''");
-  std::error_code ec;
-  fs::create_directories(c_.out_dir, ec);
-  if (ec || !fs::is_directory(c_.out_dir)) throw InputError(fmt::format("cannot create output directory '{}'", c_.out_dir));
+  create_output_directory(c_.out_dir);
 }
 
 void Report::theory() {
@@ -58,9 +56,7 @@ void Report::simulate() {
   o.snapshot_tau = {c_.tau_max};
   o.dir = (fs::path(c_.out_dir) / "sim").string();
   o.checkpoints = false;
-  std::error_code ec;
-  fs::create_directories(o.dir, ec);
-  if (ec) throw InputError(fmt::format("cannot create directory '{}'", o.dir));
+  create_output_directory(o.dir);
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = sim::run_replicas(p, o, c_.replicas, c_.threads);
   sim_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -81,8 +77,7 @@ void Report::simulate() {
     dp.seed = c_.seed;
     sim::RunOptions od = o;
     od.dir = (fs::path(c_.out_dir) / "dsmc").string();
-    fs::create_directories(od.dir, ec);
-    if (ec) throw InputError(fmt::format("cannot create directory '{}'", od.dir));
+    create_output_directory(od.dir);
     const auto dres = sim::run_dsmc_replicas(dp, od, c_.replicas, c_.threads);
     const auto dm = sim::replica_means(dres);
     for (std::size_t i = 0; i < rows_.size() && i < dm.size(); ++i) {

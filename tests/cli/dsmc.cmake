@@ -13,3 +13,5 @@ roughcool_cli_test(dsmc_tau_max_huge 2 "tau-max = 1e\\+19 is out of range" dsmc 
 roughcool_cli_test(dsmc_empty_eps_refused 2 "--eps: an empty value is not allowed" dsmc --eps <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_empty_mu_refused 2 "--mu: an empty value is not allowed" dsmc --mu <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_empty_beta0_refused 2 "--beta0: an empty value is not allowed" dsmc --beta0 <empty> --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+# An output directory that cannot be made was reported without the operating system's reason.
+roughcool_cli_test(dsmc_output_directory_names_reason 2 "cannot create output directory '/proc/roughcool-cannot-write': [A-Z][a-z]" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)

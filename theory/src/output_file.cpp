@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <system_error>
 
 #include "roughcool/theory/error.hpp"
 
@@ -63,6 +64,22 @@ void write_file_atomically(const std::string& path, std::initializer_list<std::s
     std::remove(tmp.c_str());
     fail(path, error);
   }
+}
+
+void create_output_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!ec && !fs::is_directory(dir, ec)) ec = std::make_error_code(std::errc::not_a_directory);
+  if (ec) throw InputError(fmt::format("cannot create output directory '{}': {}", dir, ec.message()));
+  const std::string probe = (fs::path(dir) / ".roughcool-write-test.tmp").string();
+  errno = 0;
+  std::FILE* f = std::fopen(probe.c_str(), "wb");
+  if (f == nullptr)
+    throw InputError(fmt::format("output directory '{}' is not writable: {}", dir,
+                                 errno != 0 ? std::strerror(errno) : "the probe file could not be made"));
+  std::fclose(f);
+  std::remove(probe.c_str());
 }
 
 }  // namespace roughcool

@@ -14,4 +14,8 @@ void write_file_atomically(const std::string& path, std::string_view text);
 /// The same for text in several parts (a header and a payload), written one after the other.
 void write_file_atomically(const std::string& path, std::initializer_list<std::string_view> parts);
 
+/// Creates `dir` and its parents if needed and checks that a file can be written there (a probe file, removed).
+/// InputError "cannot create output directory 'DIR': REASON" or "output directory 'DIR' is not writable: REASON".
+void create_output_directory(const std::string& dir);
+
 }  // namespace roughcool
