@@ -2,32 +2,38 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
+#include <map>
 
+#include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::app {
 
-void MaterialOptions::add_to(CLI::App& cmd) {
-  cmd.add_option("--eps", m.eps, "normal restitution coefficient epsilon: n.g' = -eps n.g, in [0, 1]")
-      ->capture_default_str();
-  cmd.add_option("--mu", m.mu,
-                 "Coulomb friction coefficient mu, in [0, inf]; 'inf' = constant tangential restitution beta0")
-      ->capture_default_str();
-  cmd.add_option("--beta0", m.beta0,
-                 "tangential restitution of sticking contacts, in (-1, 1]; -1 smooth, +1 perfectly rough")
-      ->capture_default_str();
-  cmd.add_option("--beta-min", m.beta_min,
-                 "floor on the tangential restitution (surface roughness, paper Sec. 4), in [-1, beta0]; "
-                 "-1 = no floor")
-      ->capture_default_str();
-  cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
-      ->capture_default_str();
+void MaterialOptions::add_to(CLI::App& cmd, unsigned fields) {
+  if (fields & material_eps)
+    cmd.add_option("--eps", m.eps, "normal restitution coefficient epsilon: n.g' = -eps n.g, in [0, 1]")
+        ->capture_default_str();
+  if (fields & material_mu)
+    cmd.add_option("--mu", m.mu,
+                   "Coulomb friction coefficient mu, in [0, inf]; 'inf' = constant tangential restitution beta0")
+        ->capture_default_str();
+  if (fields & material_beta0)
+    cmd.add_option("--beta0", m.beta0,
+                   "tangential restitution of sticking contacts, in (-1, 1]; -1 smooth, +1 perfectly rough")
+        ->capture_default_str();
+  if (fields & material_beta_min)
+    cmd.add_option("--beta-min", m.beta_min,
+                   "floor on the tangential restitution (surface roughness, paper Sec. 4), in [-1, beta0]; "
+                   "-1 = no floor")
+        ->capture_default_str();
+  if (fields & material_q)
+    cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
+        ->capture_default_str();
 }
 
 Material MaterialOptions::get() const {
@@ -35,12 +41,22 @@ Material MaterialOptions::get() const {
   return m;
 }
 
+std::vector<CLI::Option*> TimeGridOptions::add_to(CLI::App& cmd) {
+  return {cmd.add_option("--tau-min", tau_min, "first output time of the log-spaced grid, > 0")->capture_default_str(),
+          cmd.add_option("--tau-max", tau_max, "last output time of the log-spaced grid, > tau-min")->capture_default_str(),
+          cmd.add_option("--points", points, "number of log-spaced output times, >= 2")
+              ->transform(count_in_range("points", 2))
+              ->capture_default_str()};
+}
+
+std::vector<double> TimeGridOptions::grid() const { return log_spaced(tau_min, tau_max, points); }
+
 void OutputOptions::add_to(CLI::App& cmd, bool table) {
-  cmd.add_flag("--json", json, "print one JSON object on stdout (parameters, method, version and results)");
+  cmd.add_flag("--json", json,
+               table ? "write the table as one JSON object (parameters, method, version, columns, rows) instead of CSV "
+                       "with '#' metadata lines"
+                     : "print one JSON object on stdout (parameters, method, version and results)");
   if (table) {
-    cmd.add_option("--format", format, "table format: csv (metadata as leading '#' lines) or json")
-        ->transform(CLI::CheckedTransformer(std::map<std::string, Format>{{"csv", Format::csv}, {"json", Format::json}},
-                                            CLI::ignore_case));
     cmd.add_option("-o,--out", out_file,
                    "write the table to FILE instead of stdout (atomically: temporary file and rename; through a "
                    "symbolic link its target; into a device or FIFO directly)");
@@ -77,25 +93,64 @@ CLI::Validator seed_value(const std::string& name) {
       "INT in [0, 2^64 - 1]");
 }
 
-void require_increasing(const std::string& name, const std::vector<double>& values) {
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i])) throw InvalidParameter(name, "finite, strictly increasing values", values[i]);
-    if (i > 0 && !(values[i] > values[i - 1]))
-      throw InvalidParameter(name, "strictly increasing values", values[i]);
+void refuse_empty_values(CLI::App& app) {
+  const CLI::Validator not_empty(
+      [](std::string& text) -> std::string {
+        return text.empty() ? "an empty value is not allowed (it is not zero): give a value" : std::string();
+      },
+      "");
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    refuse_empty_values(*sub);
+    for (CLI::Option* opt : sub->get_options())
+      if (opt->get_type_size_min() > 0) opt->transform(not_empty);  // a transform runs before the other checks
   }
 }
 
-void prepare_output_directory(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir))
-    throw InputError(fmt::format("cannot create output directory '{}'", dir));
-  const std::string probe = (std::filesystem::path(dir) / ".roughcool-write-test.tmp").string();
-  {
-    std::ofstream out(probe);
-    if (!(out << "x")) throw InputError(fmt::format("output directory '{}' is not writable", dir));
+namespace {
+
+// The flag that sets the library parameter `name` in `command`, or "" where it has none.
+std::string flag_of(const std::string& name, const CLI::App& command) {
+  // Library names that are not the flag's name with '_' written as '-'.
+  static const std::map<std::string, std::string> renamed{
+      {"t_c", "tc"}, {"fixed_step", "rk4-step"}, {"histogram_bins", "bins"}};
+  const auto it = renamed.find(name);
+  std::string flag = it != renamed.end() ? it->second : name;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  flag = "--" + flag;
+  for (const CLI::Option* opt : command.get_options())
+    if (opt->check_name(flag)) return flag;
+  return {};
+}
+
+}  // namespace
+
+std::string message_with_flag(const InvalidParameter& e, const CLI::App* command) {
+  std::string what = e.what();
+  if (command == nullptr) return what;
+  const std::string flag = flag_of(e.name(), *command);
+  if (flag.empty()) return what;
+  // A bound named after another parameter ("(tau_min, inf)") is written as that parameter's flag too.
+  const std::size_t allowed_at = what.rfind(e.allowed());
+  if (allowed_at != std::string::npos) {
+    std::string allowed, word;
+    const auto flush = [&] {
+      const std::string other = word.find('_') != std::string::npos ? flag_of(word, *command) : std::string();
+      allowed += other.empty() ? word : other;
+      word.clear();
+    };
+    for (const char ch : e.allowed()) {
+      if (std::isalnum(static_cast<unsigned char>(ch)) || ch == '_') {
+        word += ch;
+      } else {
+        flush();
+        allowed += ch;
+      }
+    }
+    flush();
+    what.replace(allowed_at, e.allowed().size(), allowed);
   }
-  std::remove(probe.c_str());
+  // The form of CLI11's own errors: "--flag: message".
+  return flag + ": " + what;
 }
 
 }  // namespace roughcool::app

@@ -4,27 +4,45 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/theory/enum_names.hpp"
+#include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool::app {
 
-/// --eps --mu --beta0 --beta-min --q. mu accepts "inf".
+/// Which material options a command has (a command that sweeps one of them, or does not use it, leaves it out).
+enum MaterialField : unsigned {
+  material_eps = 1,
+  material_mu = 2,
+  material_beta0 = 4,
+  material_beta_min = 8,
+  material_q = 16,
+  material_all = 31,
+};
+
+/// --eps --mu --beta0 --beta-min --q, one help text each for every command. mu accepts "inf".
 struct MaterialOptions {
   Material m;
-  void add_to(CLI::App& cmd);
+  void add_to(CLI::App& cmd, unsigned fields = material_all);
   /// Validated material (throws InvalidParameter).
   Material get() const;
 };
 
-/// Output format of numeric subcommands.
-enum class Format { csv, json };
+/// --tau-min --tau-max --points: log-spaced output times, the same three options in every command that has them.
+struct TimeGridOptions {
+  double tau_min = 1e-3, tau_max = 1e6;
+  int points = 61;
+  /// The three options, for a command that offers another way of giving the times (excludes).
+  std::vector<CLI::Option*> add_to(CLI::App& cmd);
+  /// log_spaced(tau_min, tau_max, points); InvalidParameter from the library when they do not make a grid.
+  std::vector<double> grid() const;
+};
 
+/// --json and -o/--out FILE (with `table`): where the result goes and in which form.
 struct OutputOptions {
-  Format format = Format::csv;
-  bool json = false;      ///< --json: one JSON object on stdout
-  std::string out_file;   ///< -o/--out FILE: write the table there instead of stdout
+  bool json = false;      ///< --json: one JSON object instead of CSV (or text)
+  std::string out_file;   ///< -o/--out FILE: write there instead of stdout
   void add_to(CLI::App& cmd, bool table = true);
-  Format effective() const { return json ? Format::json : format; }
 };
 
 /// Checks a double is finite (NaN and inf are rejected) and inside [lo, hi]; throws InvalidParameter otherwise.
@@ -35,9 +53,36 @@ void require_range(const std::string& name, double value, double lo, double hi, 
 CLI::Validator count_in_range(const std::string& name, double lo, double hi = 1073741824.0);
 /// Validator for a seed: a decimal integer in [0, 2^64 - 1], exactly ("-1" would otherwise wrap to 2^64 - 1).
 CLI::Validator seed_value(const std::string& name);
-/// Strictly increasing, finite list.
-void require_increasing(const std::string& name, const std::vector<double>& values);
-/// Creates `dir` if needed and checks that a file can be written there; InputError otherwise.
-void prepare_output_directory(const std::string& dir);
+/// The one check of every enum option: a name of the enum's table passes; anything else is
+/// "NAME = TEXT is out of range: allowed a, b or c" (NAME: the flag without its dashes).
+template <NamedEnum E>
+CLI::Validator enum_value(const std::string& name) {
+  std::string names;
+  for (const auto n : enum_names<E>()) names += (names.empty() ? "" : "|") + std::string(n);
+  return CLI::Validator(
+      [name](std::string& text) -> std::string {
+        return parse_enum<E>(text) ? std::string() : InvalidParameter(name, enum_choices<E>(), text).what();
+      },
+      names);
+}
+/// An option FLAG whose value is one of the names of E; the help shows the names and the default by name.
+template <NamedEnum E>
+CLI::Option* add_enum_option(CLI::App& cmd, const std::string& flag, E& value, const std::string& help) {
+  const auto assign = [&value](const CLI::results_t& text) {
+    const auto parsed = parse_enum<E>(text.back());
+    if (parsed) value = *parsed;
+    return parsed.has_value();
+  };
+  return cmd.add_option(flag, assign, help)
+      ->type_name("NAME")
+      ->check(enum_value<E>(flag.substr(flag.find_first_not_of('-'))))
+      ->default_str(std::string(enum_name(value)));
+}
+/// Every option that takes a value refuses an empty one ("--eps ''" would otherwise read as 0, "-o ''" as stdout).
+/// Call once after all subcommands are set up.
+void refuse_empty_values(CLI::App& app);
+/// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
+/// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
+std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);
 
 }  // namespace roughcool::app

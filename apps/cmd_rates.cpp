@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <map>
 #include <memory>
 
 #include "cli_common.hpp"
@@ -17,47 +16,58 @@
 namespace roughcool::app {
 namespace {
 
+// More pairs than this would run for several minutes without a sign of progress (1e7 pairs: about 2 s).
+constexpr double max_montecarlo_samples = 1e9;
+
 enum class RateMethod { closed, quadrature, montecarlo };
 
-struct RatesArgs {
+}  // namespace
+}  // namespace roughcool::app
+
+template <>
+struct roughcool::EnumNames<roughcool::app::RateMethod> {
+  static constexpr std::string_view parameter = "method";
+  static constexpr std::array table{EnumName{app::RateMethod::closed, "closed"},
+                                    EnumName{app::RateMethod::quadrature, "quadrature"},
+                                    EnumName{app::RateMethod::montecarlo, "montecarlo"}};
+};
+
+namespace roughcool::app {
+namespace {
+
+struct RatesArgs : CommandArgs {
   MaterialOptions material;
   OutputOptions output;
   double T = 1.0, R = 0.0;
-  std::string method_name = "closed";
-  long long samples = 1'000'000;
-  long long seed = 1;
+  RateMethod method = RateMethod::closed;
+  std::uint64_t samples = 1'000'000;
+  std::uint64_t seed = 1;
   double kappa = 0.0;
 };
 
-RateMethod parse_method(const std::string& name) {
-  static const std::map<std::string, RateMethod> methods{
-      {"closed", RateMethod::closed}, {"quadrature", RateMethod::quadrature}, {"montecarlo", RateMethod::montecarlo}};
-  const auto it = methods.find(name);
-  if (it == methods.end()) throw InvalidParameter("method", "closed, quadrature or montecarlo", name);
-  return it->second;
-}
+struct RatesResult {
+  Provenance meta;
+  double alpha = 0, dT = 0, dR = 0, dlnT = 0, aT = 0, aR = 0;
+  nlohmann::ordered_json std_error;  ///< montecarlo only
+};
 
-void run_rates(const RatesArgs& a) {
+RatesResult run_rates(const RatesArgs& a) {
   const Material m = a.material.get();
   require_range("T", a.T, 0.0, 1e300, "(0, inf)");
   if (!(a.T > 0.0)) throw InvalidParameter("T", "(0, inf)", a.T);
   require_range("R", a.R, 0.0, 1e300, "[0, inf)");
-  const RateMethod method = parse_method(a.method_name);
+  const RateMethod method = a.method;
   require_range("kappa", a.kappa, 0.0, 1e300, "[0, inf)");
   if (a.kappa > 0.0 && method != RateMethod::montecarlo)
     throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);
-  if (method == RateMethod::montecarlo) {
-    if (a.samples < 2) throw InvalidParameter("samples", "an integer >= 2", static_cast<double>(a.samples));
-    if (a.seed < 0) throw InvalidParameter("seed", "an integer >= 0", static_cast<double>(a.seed));
-  }
 
   const double alpha = a.R / (m.q * a.T);
   const double sqrtT = std::sqrt(a.T), t32 = a.T * sqrtT;
-  Metadata meta = Metadata::for_command("rates");
+  Provenance meta = Provenance::for_command("rates");
   meta.material(m).set("T", a.T).set("R", a.R).set("alpha", json_number(alpha));
   meta.set("model", "homogeneous cooling state, Eq. (18) (Gaussian velocities and spins)");
   meta.set("units", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t");
-  meta.set("method", a.method_name);
+  meta.set("method", std::string(enum_name(a.method)));
 
   double dT = 0, dR = 0, dlnT = 0, aT = 0, aR = 0;
   nlohmann::ordered_json std_error;
@@ -86,8 +96,8 @@ void run_rates(const RatesArgs& a) {
     }
     case RateMethod::montecarlo: {
       MonteCarloOptions mo;
-      mo.samples = static_cast<std::uint64_t>(a.samples);
-      mo.seed = static_cast<std::uint64_t>(a.seed);
+      mo.samples = a.samples;
+      mo.seed = a.seed;
       mo.cohesion.kappa = a.kappa;
       const MonteCarloRates r = hcs_rates_montecarlo(m, a.T, a.R, mo);
       dT = r.dT_dtau;
@@ -106,22 +116,19 @@ void run_rates(const RatesArgs& a) {
   }
   if (!std::isfinite(aT) || !std::isfinite(aR))
     throw SolverFailure(fmt::format("rates: non-finite result a_T = {}, a_R = {}", aT, aR));
+  return {meta, alpha, dT, dR, dlnT, aT, aR, std_error};
+}
 
-  if (a.output.effective() == Format::json) {
+void write_rates(const RatesResult& r, const RatesArgs& a) {
+  const auto& [meta, alpha, dT, dR, dlnT, aT, aR, std_error] = r;
+  if (a.output.json) {
     nlohmann::ordered_json j;
     j["dT_dtau"] = json_number(dT);
     j["dR_dtau"] = json_number(dR);
     j["dlnT_dtau"] = json_number(dlnT);
     j["reduced"] = {{"a_T", json_number(aT)}, {"a_R", json_number(aR)}};
     if (!std_error.empty()) j["std_error"] = std_error;
-    if (a.output.out_file.empty()) {
-      print_json(meta, j);
-    } else {
-      nlohmann::ordered_json all;
-      all["meta"] = meta.fields;
-      for (const auto& [k, v] : j.items()) all[k] = v;
-      write_file_atomically(a.output.out_file, all.dump() + "\n");
-    }
+    write_output(a.output.out_file, json_text(meta, j));
     return;
   }
   Table t;
@@ -129,36 +136,42 @@ void run_rates(const RatesArgs& a) {
   t.rows.push_back({a.T, a.R, alpha, dT, dR, dlnT, aT, aR});
   if (!std_error.empty()) {
     t.columns.insert(t.columns.end(), {"se_dT_dtau", "se_dR_dtau"});
-    t.rows.back().insert(t.rows.back().end(), {std_error["dT_dtau"].get<double>(), std_error["dR_dtau"].get<double>()});
+    t.rows.back().insert(t.rows.back().end(), {std_error.at("dT_dtau").get<double>(), std_error.at("dR_dtau").get<double>()});
   }
   write_table(meta, t, false, a.output.out_file);
 }
 
-const RegisterCommand reg{"rates", [](CLI::App& parent) {
-  auto args = std::make_shared<RatesArgs>();
-  auto* c = parent.add_subcommand(
-      "rates",
-      "Cooling rates of the homogeneous cooling state at one state (T, R): dT/dtau = T^{3/2} a_T(alpha) and "
-      "dR/dtau = T^{3/2} a_R(alpha), alpha = R/(q T), Eq. (18) extended by the beta_min floor. T = T_tr/T_tr(0), "
-      "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Three independent methods: the closed form, quadrature of the "
-      "collision integral over Maxwellians, and Monte Carlo with the raw collision rule.");
+void add_rates_options(CLI::App& cmd, RatesArgs& a) {
+  CLI::App* c = &cmd;
+  RatesArgs* args = &a;
   args->material.add_to(*c);
   c->add_option("--T", args->T, "translational temperature T = T_tr/T_tr(0), > 0")->capture_default_str();
   c->add_option("--R", args->R, "rotational temperature R = T_rot/T_tr(0), >= 0")->capture_default_str();
-  c->add_option("--method", args->method_name,
-                "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
-                "(sampled pairs, with standard errors)")
+  add_enum_option(*c, "--method", args->method,
+                  "closed (Eq. 18, stable rearrangement), quadrature (adaptive, impact-angle integral), montecarlo "
+                  "(sampled pairs, with standard errors)");
+  c->add_option("--samples", args->samples,
+                fmt::format("montecarlo: number of sampled colliding pairs, at most {:g} (1e7 take about 2 s on one core)",
+                            max_montecarlo_samples))
+      ->transform(count_in_range("samples", 2, max_montecarlo_samples))
       ->capture_default_str();
-  c->add_option("--samples", args->samples, "montecarlo: number of sampled colliding pairs")->capture_default_str();
   c->add_option("--seed", args->seed, "montecarlo: random seed (Philox stream (seed, 0)); recorded in the output")
+      ->check(seed_value("seed"))
       ->capture_default_str();
   c->add_option("--kappa", args->kappa,
                 "montecarlo only: cohesion strength of Eq. (31), kappa = 2 F0 Dt1/m in units of (velocity)^(6/5) "
                 "at T_tr(0) = 1; 0 = pure Coulomb friction")
       ->capture_default_str();
   args->output.add_to(*c);
-  c->callback([args] { run_rates(*args); });
-}};
+}
+
+const RegisterCommand reg = command<RatesArgs, RatesResult>(
+    "rates",
+    "Cooling rates of the homogeneous cooling state at one state (T, R): dT/dtau = T^{3/2} a_T(alpha) and "
+    "dR/dtau = T^{3/2} a_R(alpha), alpha = R/(q T), Eq. (18) extended by the beta_min floor. T = T_tr/T_tr(0), "
+    "R = T_rot/T_tr(0), tau = nu sqrt(T_tr(0)) t. Three independent methods: the closed form, quadrature of the "
+    "collision integral over Maxwellians, and Monte Carlo with the raw collision rule.",
+    add_rates_options, run_rates, write_rates);
 
 }  // namespace
 }  // namespace roughcool::app

@@ -2,67 +2,93 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <memory>
 
 #include <iostream>
-#include <map>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
-#include "roughcool/version.hpp"
 #include "roughcool/compare/report.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::app {
 namespace {
 
-struct ReportArgs {
+// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
+enum class Scene { fig2, fig3, fig8 };
+
+}  // namespace
+}  // namespace roughcool::app
+
+template <>
+struct roughcool::EnumNames<roughcool::app::Scene> {
+  static constexpr std::string_view parameter = "scene";
+  static constexpr std::array table{EnumName{app::Scene::fig2, "fig2"}, EnumName{app::Scene::fig3, "fig3"},
+                                    EnumName{app::Scene::fig8, "fig8"}};
+};
+
+namespace roughcool::app {
+namespace {
+
+Material scene_material(Scene scene) {
+  switch (scene) {
+    case Scene::fig2: return {0.9, 0.5, 0.5, -1.0, 0.4};
+    case Scene::fig3: return {0.3, 0.2, 0.5, -1.0, 0.4};
+    case Scene::fig8: return {0.87, 0.25, 0.43, -1.0, 0.4};
+  }
+  return {};
+}
+
+struct ReportArgs : CommandArgs {
   MaterialOptions material;
   compare::ReportConfig config;
-  std::string scene = "fig2";
+  Scene scene = Scene::fig2;
   bool no_plots = false;
   bool json = false;
 };
 
-// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
-const std::map<std::string, Material>& scenes() {
-  static const std::map<std::string, Material> s{{"fig2", {0.9, 0.5, 0.5, -1.0, 0.4}},
-                                                  {"fig3", {0.3, 0.2, 0.5, -1.0, 0.4}},
-                                                  {"fig8", {0.87, 0.25, 0.43, -1.0, 0.4}}};
-  return s;
+// The report's library writes its directory (tables, plots, report.md) as it runs; what is left is the summary.
+struct ReportResult {
+  std::shared_ptr<compare::Report> report;
+};
+
+ReportResult run_report(const ReportArgs& a) {
+  Material m = scene_material(a.scene);
+  const std::string scene(enum_name(a.scene));
+  // Explicit material options override the scene, and the title says so: the run is no longer the paper's scene.
+  std::string changed;
+  const auto override_with = [&](const char* flag, double& field, double value) {
+    if (!a.was_given(flag)) return;
+    field = value;
+    changed += fmt::format("{}{} = {}", changed.empty() ? " with " : ", ", flag + 2, value);
+  };
+  override_with("--eps", m.eps, a.material.m.eps);
+  override_with("--mu", m.mu, a.material.m.mu);
+  override_with("--beta0", m.beta0, a.material.m.beta0);
+  override_with("--beta-min", m.beta_min, a.material.m.beta_min);
+  override_with("--q", m.q, a.material.m.q);
+  validate(m);
+  compare::ReportConfig c = a.config;
+  c.material = m;
+  c.scene = scene + changed;
+  c.plots = !a.no_plots;
+  if (c.out_dir.empty()) c.out_dir = "report-" + scene;
+  auto report = std::make_shared<compare::Report>(c);
+  report->run();
+  return {report};
 }
 
-void run_report(ReportArgs& a, const CLI::App& cmd) {
-  const auto it = scenes().find(a.scene);
-  if (it == scenes().end()) throw InvalidParameter("scene", "fig2, fig3 or fig8", a.scene);
-  Material m = it->second;
-  // explicit material options override the scene
-  if (cmd.count("--eps")) m.eps = a.material.m.eps;
-  if (cmd.count("--mu")) m.mu = a.material.m.mu;
-  if (cmd.count("--beta0")) m.beta0 = a.material.m.beta0;
-  if (cmd.count("--beta-min")) m.beta_min = a.material.m.beta_min;
-  if (cmd.count("--q")) m.q = a.material.m.q;
-  validate(m);
-  auto& c = a.config;
-  c.material = m;
-  c.scene = a.scene;
-  c.plots = !a.no_plots;
-  if (c.out_dir.empty()) c.out_dir = "report-" + a.scene;
-  require_range("phi", c.phi, 1e-12, 0.74, "(0, 0.74)");
-  require_range("tc", c.tc, 0.0, 1e300, "[0, inf)");
-  if (c.N < 2) throw InvalidParameter("N", "an integer >= 2", double(c.N));
-  compare::Report report(c);
-  report.run();
+void write_report(const ReportResult& r, const ReportArgs& a) {
+  const compare::Report& report = *r.report;
+  const compare::ReportConfig& c = report.config();
+  const Material& m = c.material;
   const auto& last = report.comparison().back();
   if (a.json) {
-    nlohmann::ordered_json meta{{"program", "roughcool"}, {"version", roughcool::version}, {"command", "report"},
-                                {"scene", a.scene}, {"eps", m.eps}, {"mu", json_number(m.mu)}, {"beta0", m.beta0},
-                                {"beta_min", m.beta_min}, {"q", m.q}, {"N", c.N}, {"phi", c.phi}, {"tc", c.tc},
-                                {"tau_max", c.tau_max}, {"replicas", c.replicas}, {"seed", c.seed}};
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
     for (const auto& z : report.asymptotic().zeros) zeros.push_back(z.k);
-    print_json(Metadata{meta}, {{"report", c.out_dir + "/report.md"},
-                                {"phase", m.beta_min > -1 ? "haff (floor)" : to_string(report.asymptotic().phase)},
+    print_json(report.provenance(), {{"report", c.out_dir + "/report.md"},
+                                {"phase", m.beta_min > -1 ? "haff (floor)" : std::string(enum_name(report.asymptotic().phase))},
                                 {"k", zeros},
                                 {"tau", last.tau},
                                 {"T_sim", last.T_sim}, {"T_se", last.T_se}, {"T_theory", last.T_theory},
@@ -76,7 +102,7 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
       "roughcool report {}: eps={} mu={} beta0={} | theory phase: {}\n"
       "  tau = {:.4g}: T sim/theory = {:.4f}, R sim/theory = {}; spin kurtosis {} (Gaussian 3), "
       "top-1% energy share {:.3g} (Maxwell {:.3g})\n  {} collisions in {:.1f} s; wrote {}/report.md\n",
-      a.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : to_string(report.asymptotic().phase), last.tau,
+      c.scene, m.eps, m.mu, m.beta0, m.beta_min > -1 ? "Haff (floor)" : enum_name(report.asymptotic().phase), last.tau,
       last.T_sim / last.T_theory,
       last.R_theory > 0 ? fmt::format("{:.4f}", last.R_sim / last.R_theory) : std::string("- (R = 0)"),
       std::isfinite(report.spin().kurtosis_component) ? fmt::format("{:.3g}", report.spin().kurtosis_component)
@@ -84,16 +110,10 @@ void run_report(ReportArgs& a, const CLI::App& cmd) {
       report.collisions(), report.simulation_seconds(), c.out_dir);
 }
 
-const RegisterCommand reg{"report", [](CLI::App& parent) {
-  auto args = std::make_shared<ReportArgs>();
-  auto* c = parent.add_subcommand(
-      "report",
-      "Theory against simulation for a scene of the paper: the HCS cooling curve (Eq. 18) and asymptotic state "
-      "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
-      "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
-      "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.");
-  c->add_option("--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)")
-      ->capture_default_str();
+void add_report_options(CLI::App& cmd, ReportArgs& a) {
+  CLI::App* c = &cmd;
+  ReportArgs* args = &a;
+  add_enum_option(*c, "--scene", args->scene, "fig2 (rough phase), fig3 (smooth phase), fig8 (cellulose acetate)");
   args->material.add_to(*c);
   c->add_option("--N", args->config.N, "particles per replica")
       ->transform(count_in_range("N", 2))
@@ -111,13 +131,23 @@ const RegisterCommand reg{"report", [](CLI::App& parent) {
   c->add_option("--seed", args->config.seed, "random seed of the simulations")
       ->check(seed_value("seed"))
       ->capture_default_str();
-  c->add_option("--bins", args->config.histogram_bins, "bins of the ln|omega| histogram")->capture_default_str();
+  c->add_option("--bins", args->config.histogram_bins,
+                fmt::format("bins of the ln|omega| histogram, at most {}", compare::max_histogram_bins))
+      ->transform(count_in_range("bins", 1))
+      ->capture_default_str();
   c->add_option("-o,--out", args->config.out_dir, "output directory (default report-SCENE)");
   c->add_flag("--json", args->json, "print one JSON object on stdout (parameters, version, key results) "
                                     "instead of the summary");
   c->add_flag("--no-plots", args->no_plots, "write the gnuplot scripts but do not run gnuplot");
-  c->callback([args, c] { run_report(*args, *c); });
-}};
+}
+
+const RegisterCommand reg = command<ReportArgs, ReportResult>(
+    "report",
+    "Theory against simulation for a scene of the paper: the HCS cooling curve (Eq. 18) and asymptotic state "
+    "(Eq. 23) against event-driven simulations of the paper's protocol (Sec. 3.2), with Gaussian-breakdown "
+    "diagnostics of the final snapshots (spin kurtosis, log-normal fit, histogram of ln|omega| as in Fig. 9). "
+    "Writes DIR/report.md with CSV tables, gnuplot scripts and PNG plots.",
+    add_report_options, run_report, write_report);
 
 }  // namespace
 }  // namespace roughcool::app

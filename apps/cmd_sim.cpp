@@ -17,10 +17,18 @@
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
 
+// The names of the event queues on the command line (the enum is the simulator's).
+template <>
+struct roughcool::EnumNames<roughcool::sim::QueueKind> {
+  static constexpr std::string_view parameter = "queue";
+  static constexpr std::array table{EnumName{sim::QueueKind::calendar, "calendar"},
+                                    EnumName{sim::QueueKind::binary_heap, "heap"}};
+};
+
 namespace roughcool::app {
 namespace {
 
-struct SimOptions {
+struct SimArgs : CommandArgs {
   MaterialOptions mat;
   sim::Params p;
   sim::RunOptions run;
@@ -29,7 +37,6 @@ struct SimOptions {
   int threads = 0;
   bool json = false;
   bool force = false;
-  std::string queue = "calendar";
   std::size_t N = 3250;
 };
 
@@ -74,7 +81,7 @@ class ProgressBar {
 };
 
 // How one run ended, for its metadata.
-void record_end(Metadata& m, const sim::RunResult& r) {
+void record_end(Provenance& m, const sim::RunResult& r) {
   if (r.stopped_by == sim::RunResult::StoppedBy::tau_max) {
     m.set("stopped_by", "tau_max");
     return;
@@ -82,20 +89,29 @@ void record_end(Metadata& m, const sim::RunResult& r) {
   m.set("stopped_by", "inelastic collapse").set("stopped_at_tau", r.stopped_at_tau).set("stop_message", r.stop_message);
 }
 
-void run_sim(SimOptions& o) {
+// The simulation library writes checkpoints and snapshots as it runs (and, through on_checkpoint, the rows so far);
+// the finished series are written by write_sim.
+struct SimResult {
+  std::vector<sim::SimRunResult> results;
+  Provenance meta;
+  std::exception_ptr collapse;  ///< rethrown after the files are written (exit 1, its one message on stderr)
+  std::string collapse_message;
+};
+
+SimResult run_sim(const SimArgs& args) {
+  SimArgs o = args;
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
-  if (o.queue == "heap") o.p.queue = sim::QueueKind::binary_heap;
   if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
   sim::validate(o.p);
   sim::validate(o.run);
   sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
                                        : o.force    ? sim::DirectoryUse::replace
                                                     : sim::DirectoryUse::fresh);
-  prepare_output_directory(o.run.dir);
+  create_output_directory(o.run.dir);
 
-  Metadata meta = Metadata::for_command("sim");
+  Provenance meta = Provenance::for_command("sim");
   meta.material(o.p.material)
       .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)")
       .set("method", fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
@@ -110,7 +126,7 @@ void run_sim(SimOptions& o) {
       .set("equilibration_collisions_per_particle", o.p.equilibration)
       .set("epoch_collisions_per_particle", o.p.epoch)
       .set("collapse_ratio", o.p.collapse_ratio)
-      .set("queue", o.queue)
+      .set("queue", std::string(enum_name(o.p.queue)))
       .set("tau_max", o.run.tau_max)
       .set("points_per_decade", o.run.points_per_decade)
       .set("tau_first", o.run.tau_first)
@@ -122,7 +138,7 @@ void run_sim(SimOptions& o) {
   // At every checkpoint the rows so far are written too, so that a killed run leaves its series up to the last
   // checkpoint on disk (the finished run replaces the file).
   o.run.on_checkpoint = [&meta, &o](const sim::Params& p, const std::vector<sim::Row>& rows) {
-    Metadata m = meta;
+    Provenance m = meta;
     m.set("stopped_by", "still running: the rows up to the last checkpoint (resume with --resume)");
     sim::RunResult r;
     r.rows = rows;
@@ -158,10 +174,15 @@ void run_sim(SimOptions& o) {
     tce += r.tc_elastic;
   }
   meta.set("collisions", coll).set("tc_elastic_collisions", tce);
+  return {results, meta, collapse, collapse_message};
+}
 
+void write_sim(const SimResult& result, const SimArgs& o) {
+  const auto& [results, run_meta, collapse, collapse_message] = result;
+  Provenance meta = run_meta;
   if (o.replicas > 1)
     for (int k = 0; k < o.replicas; ++k) {
-      Metadata mk = meta;
+      Provenance mk = meta;
       const sim::SimRunResult& r = results[static_cast<std::size_t>(k)];
       mk.set("stream", k).set("collisions", r.collisions).set("tc_elastic_collisions", r.tc_elastic);
       record_end(mk, r);
@@ -188,11 +209,9 @@ void run_sim(SimOptions& o) {
   if (collapse) std::rethrow_exception(collapse);
 }
 
-RegisterCommand reg{"sim", [](CLI::App& parent) {
-  auto o = std::make_shared<SimOptions>();
-  auto* c = parent.add_subcommand(
-      "sim", "event-driven simulation of a freely cooling gas of rough spheres (paper protocol, Sec. 3.2): lattice "
-             "start, equilibration as elastic smooth spheres, switch to (eps, mu, beta0), time series of T and R");
+void add_sim_options(CLI::App& cmd, SimArgs& args) {
+  CLI::App* c = &cmd;
+  SimArgs* o = &args;
   o->mat.add_to(*c);
   c->add_option("--N", o->N, "number of spheres (>= 2; the box must be at least 5 diameters wide: N >= 25 at phi = 0.101)")
       ->transform(count_in_range("N", 2))
@@ -243,11 +262,14 @@ RegisterCommand reg{"sim", [](CLI::App& parent) {
                              "least that of the run that wrote it");
   c->add_flag("--force", o->force, "replace the files of another run in OUT (otherwise such a directory is refused)")
       ->excludes(resume);
-  c->add_option("--queue", o->queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)")
-      ->check(CLI::IsMember({"calendar", "heap"}))
-      ->capture_default_str();
-  c->callback([o] { run_sim(*o); });
-}};
+  add_enum_option(*c, "--queue", o->p.queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)");
+}
+
+const RegisterCommand reg = command<SimArgs, SimResult>(
+    "sim",
+    "event-driven simulation of a freely cooling gas of rough spheres (paper protocol, Sec. 3.2): lattice start, "
+    "equilibration as elastic smooth spheres, switch to (eps, mu, beta0), time series of T and R",
+    add_sim_options, run_sim, write_sim);
 
 }  // namespace
 }  // namespace roughcool::app

@@ -6,28 +6,42 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/output_file.hpp"
 #include "roughcool/version.hpp"
 
 namespace roughcool::compare {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+sim::Params simulation_params(const ReportConfig& c) {
+  sim::Params p;
+  p.N = c.N;
+  p.phi = c.phi;
+  p.material = c.material;
+  p.tc = c.tc;
+  p.seed = c.seed;
+  return p;
+}
+
+}  // namespace
+
 Report::Report(ReportConfig config) : c_(std::move(config)) {
   validate(c_.material);
+  sim::validate(simulation_params(c_));  // before anything is written
   if (c_.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", c_.replicas);
-  if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau-max", "(0, inf)", c_.tau_max);
-  if (c_.histogram_bins < 1) throw InvalidParameter("bins", "an integer >= 1", c_.histogram_bins);
-  if (c_.out_dir.empty()) throw InvalidParameter("out", "a directory name", "''");
-  std::error_code ec;
-  fs::create_directories(c_.out_dir, ec);
-  if (ec || !fs::is_directory(c_.out_dir)) throw InputError(fmt::format("cannot create output directory '{}'", c_.out_dir));
+  if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau_max", "(0, inf)", c_.tau_max);
+  if (!(c_.histogram_bins >= 1 && c_.histogram_bins <= max_histogram_bins))
+    throw InvalidParameter("histogram_bins", fmt::format("an integer in [1, {}]", max_histogram_bins), c_.histogram_bins);
+  if (c_.out_dir.empty()) throw InvalidParameter("out_dir", "a directory name", "''");
+  create_output_directory(c_.out_dir);
 }
 
 void Report::theory() {
@@ -36,20 +50,13 @@ void Report::theory() {
 }
 
 void Report::simulate() {
-  sim::Params p;
-  p.N = c_.N;
-  p.phi = c_.phi;
-  p.material = c_.material;
-  p.tc = c_.tc;
-  p.seed = c_.seed;
+  const sim::Params p = simulation_params(c_);
   sim::RunOptions o;
   o.tau_max = c_.tau_max;
   o.snapshot_tau = {c_.tau_max};
   o.dir = (fs::path(c_.out_dir) / "sim").string();
   o.checkpoints = false;
-  std::error_code ec;
-  fs::create_directories(o.dir, ec);
-  if (ec) throw InputError(fmt::format("cannot create directory '{}'", o.dir));
+  create_output_directory(o.dir);
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = sim::run_replicas(p, o, c_.replicas, c_.threads);
   sim_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -70,8 +77,7 @@ void Report::simulate() {
     dp.seed = c_.seed;
     sim::RunOptions od = o;
     od.dir = (fs::path(c_.out_dir) / "dsmc").string();
-    fs::create_directories(od.dir, ec);
-    if (ec) throw InputError(fmt::format("cannot create directory '{}'", od.dir));
+    create_output_directory(od.dir);
     const auto dres = sim::run_dsmc_replicas(dp, od, c_.replicas, c_.threads);
     const auto dm = sim::replica_means(dres);
     for (std::size_t i = 0; i < rows_.size() && i < dm.size(); ++i) {
@@ -118,29 +124,7 @@ void Report::diagnose() {
 
 namespace {
 
-std::string header(const ReportConfig& c, const std::string& what) {
-  const auto& m = c.material;
-  return fmt::format(
-      "# program: roughcool\n# version: {}\n# command: report\n# content: {}\n# scene: {}\n# eps: {}\n# mu: {}\n"
-      "# beta0: {}\n# beta_min: {}\n# q: {}\n# N: {}\n# phi: {}\n# tc: {}\n# tau_max: {}\n# replicas: {}\n"
-      "# seed: {}\n# theory: Eq. (18) closed form, gsl-rk8pd, rtol 1e-10\n# simulation: event-driven (roughcool sim)\n"
-      "# dsmc: {}\n",
-      roughcool::version, what, c.scene, m.eps, m.mu, m.beta0, m.beta_min, m.q, c.N, c.phi, c.tc, c.tau_max,
-      c.replicas, c.seed,
-      c.dsmc_N > 0 ? fmt::format("homogeneous Boltzmann-Enskog (roughcool dsmc), {} particles x {} replicas, seed {}",
-                                 c.dsmc_N, c.replicas, c.seed)
-                   : std::string("none (dsmc_N = 0)"));
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw InputError(fmt::format("cannot write '{}'", p.string()));
-  }
-  fs::rename(tmp, p);
-}
+void write_text(const fs::path& p, const std::string& text) { write_file_atomically(p.string(), text); }
 
 std::string fmt_ratio(double a, double b) { return b > 0 ? fmt::format("{:.4f}", a / b) : "-"; }
 // A statistic of a distribution; "undefined" where it is 0/0 (all spins exactly 0 at mu = 0 and R(0) = 0).
@@ -148,17 +132,31 @@ std::string stat(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) 
 
 }  // namespace
 
+Provenance Report::provenance() const {
+  const auto& c = c_;
+  Provenance p = Provenance::for_command("report");
+  p.set("scene", c.scene).material(c.material).set("N", c.N).set("phi", c.phi).set("tc", c.tc)
+      .set("tau_max", c.tau_max).set("replicas", c.replicas).set("seed", c.seed)
+      .set("theory", "Eq. (18) closed form, gsl-rk8pd, rtol 1e-10")
+      .set("simulation", "event-driven (roughcool sim)")
+      .set("dsmc", c.dsmc_N > 0 ? fmt::format("homogeneous Boltzmann-Enskog (roughcool dsmc), {} particles x {} "
+                                              "replicas, seed {}", c.dsmc_N, c.replicas, c.seed)
+                                : std::string("none (dsmc_N = 0)"));
+  return p;
+}
+
 void Report::write() const {
+  const auto header = [this](const std::string& what) { return provenance().set("content", what).lines("# "); };
   const fs::path dir(c_.out_dir);
   // comparison table
-  std::string csv = header(c_, "theory vs simulation");
+  std::string csv = header("theory vs simulation");
   csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory,T_dsmc,T_dsmc_se,R_dsmc,R_dsmc_se\n";
   for (const auto& r : rows_)
     csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g},{:.10g},{:.4g},{:.10g},{:.4g}\n", r.tau,
                        r.T_sim, r.T_se, r.R_sim, r.R_se, r.T_theory, r.R_theory, r.T_dsmc, r.T_dsmc_se, r.R_dsmc,
                        r.R_dsmc_se);
   write_text(dir / "comparison.csv", csv);
-  std::string hcsv = header(c_, fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
+  std::string hcsv = header(fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
   hcsv += "ln_abs_omega,density,maxwell,lognormal\n";
   for (std::size_t i = 0; i < hist_.centre.size(); ++i)
     hcsv += fmt::format("{:.8g},{:.8g},{:.8g},{:.8g}\n", hist_.centre[i], hist_.density[i], hist_.maxwell[i],
@@ -191,7 +189,9 @@ void Report::write() const {
   write_text(dir / "spin_histogram.gp", gp_hist);
   bool plotted = false;
   if (c_.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp && gnuplot spin_histogram.gp", dir.string());
+    // gnuplot's warnings (a font it substitutes, an empty histogram) go to gnuplot.log, not to our stderr.
+    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp 2>gnuplot.log && gnuplot spin_histogram.gp 2>>gnuplot.log",
+                                        dir.string());
     plotted = std::system(cmd.c_str()) == 0;
   }
 
@@ -221,10 +221,14 @@ void Report::write() const {
                       c_.dsmc_N, c_.replicas);
   md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // With one replica there is no spread to estimate: the error column says so instead of "0".
+  const auto error_bar = [&](double se) { return c_.replicas > 1 ? fmt::format("{:.2g}", se) : std::string("-"); };
   for (const auto& r : rows_)
-    md += fmt::format("| {:.4g} | {:.5g} | {:.2g} | {:.5g} | {} | {} | {:.5g} | {:.2g} | {:.5g} | {} | {} |\n", r.tau,
-                      r.T_sim, r.T_se, r.T_theory, fmt_ratio(r.T_sim, r.T_theory), fmt_ratio(r.T_dsmc, r.T_theory),
-                      r.R_sim, r.R_se, r.R_theory, fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
+    md += fmt::format("| {:.4g} | {:.5g} | {} | {:.5g} | {} | {} | {:.5g} | {} | {:.5g} | {} | {} |\n", r.tau,
+                      r.T_sim, error_bar(r.T_se), r.T_theory, fmt_ratio(r.T_sim, r.T_theory),
+                      fmt_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
+                      fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
+  if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas, `--replicas`).\n";
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   if (!std::isfinite(spin_.kurtosis_component))
     md += "Every angular velocity is exactly 0 (mu = 0 with R(0) = 0 makes no spin), so the spin statistics are "

@@ -10,8 +10,12 @@
 #include "roughcool/compare/diagnostics.hpp"
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/provenance.hpp"
 
 namespace roughcool::compare {
+
+/// Bins of the ln|omega| histogram at the most (more would only be empty bins: the pooled snapshots hold ~1e5 spins).
+inline constexpr int max_histogram_bins = 10000;
 
 struct ReportConfig {
   std::string scene = "fig2";   ///< label used in titles and file names
@@ -24,7 +28,7 @@ struct ReportConfig {
   std::size_t dsmc_N = 20000;   ///< particles per DSMC replica (homogeneous Boltzmann-Enskog); 0 = no DSMC
   int threads = 0;              ///< 0 = all cores
   std::uint64_t seed = 1;
-  int histogram_bins = 40;
+  int histogram_bins = 40;     ///< in [1, max_histogram_bins]
   std::string out_dir;          ///< where everything is written (created)
   bool plots = true;            ///< run gnuplot (if installed) on the written scripts
 };
@@ -52,6 +56,9 @@ class Report {
   void write() const;
 
   const ReportConfig& config() const { return c_; }
+  /// What made the report: program, version, scene, material, simulation and DSMC parameters, theory method.
+  /// Every table's header and the command's JSON carry it.
+  Provenance provenance() const;
   const AsymptoticState& asymptotic() const { return asym_; }
   const std::vector<ComparisonRow>& comparison() const { return rows_; }
   const VectorDiagnostics& spin() const { return spin_; }
