@@ -1,4 +1,4 @@
-# roughcool::sim — event-driven simulator (issue 4) and DSMC of the homogeneous Boltzmann-Enskog equation.
+# roughcool::sim — event-driven simulator and DSMC of the homogeneous Boltzmann-Enskog equation.
 # Depends on theory's collision rule only.
 roughcool_add_library(sim
   SOURCES

@@ -6,7 +6,7 @@
 // (Eq. (18)) from the finite-density effects of the event-driven simulation. Algorithm, rate constant and units:
 // docs/dsmc.md.
 //
-// Units: a = m = 1; velocities in units of sqrt(T_tr(0)); tau = nu sqrt(T_tr(0)) t with the spec's
+// Units: a = m = 1; velocities in units of sqrt(T_tr(0)); tau = nu sqrt(T_tr(0)) t with
 // nu = (16/3) sqrt(pi/m) a^2 n0 g(a), so a particle collides (3/4) sqrt(T) times per unit tau (Enskog).
 // The engine stores v_sim = S v_phys (S = cumulative rescaling factor) so numbers stay O(1) over any number of
 // decades of cooling. The t_c model of the event-driven simulation has no meaning here (no positions, no
