@@ -17,14 +17,6 @@
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
 
-// The names of the event queues on the command line (the enum is the simulator's).
-template <>
-struct roughcool::EnumNames<roughcool::sim::QueueKind> {
-  static constexpr std::string_view parameter = "queue";
-  static constexpr std::array table{EnumName{sim::QueueKind::calendar, "calendar"},
-                                    EnumName{sim::QueueKind::binary_heap, "heap"}};
-};
-
 namespace roughcool::app {
 namespace {
 
@@ -116,7 +108,7 @@ SimResult run_sim(const SimArgs& args) {
       .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)")
       .set("method", fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
                                  "velocity rescaling; paper protocol Sec. 3.2",
-                                 o.p.queue == sim::QueueKind::binary_heap ? "binary-heap" : "calendar"))
+                                 enum_name(o.p.queue)))
       .set("N", o.p.N)
       .set("phi", o.p.phi)
       .set("cohesion_kappa", o.p.cohesion.kappa)

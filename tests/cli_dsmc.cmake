@@ -32,7 +32,7 @@ list(LENGTH snaps nsnaps)
 file(SIZE ${WORK}/one/snapshot_001_tau_20.bin size)
 math(EXPR provenance "${size} - 96 - 48 * 2000")
 math(EXPR misaligned "${provenance} % 8")
-file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_program REGEX "^program: roughcool dsmc$")
+file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_program REGEX "^command: dsmc$")
 file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_seed REGEX "^seed: 4$")
 file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_eps REGEX "^eps: 0.9$")
 if(NOT nsnaps EQUAL 2 OR provenance LESS 64 OR NOT misaligned EQUAL 0 OR prov_program STREQUAL ""

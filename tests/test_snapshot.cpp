@@ -65,8 +65,7 @@ TEST_CASE("snapshot: format 2 carries the provenance and format 1 files are stil
   s.tau = 1.5;
   s.v = {1, 2, 3, 4, 5, 6};
   s.w = {-1, -2, -3, -4, -5, -6};
-  add_provenance(s.provenance, "program", "test");
-  add_provenance(s.provenance, "eps", "0.9");  // 23 bytes: padded to 24
+  s.provenance = Provenance().set("program", "test").set("eps", "0.9").lines();  // 23 bytes: padded to 24
   const std::string f = test::scratch_file("snapshot2.bin").string();
   write_snapshot(f, s);
   CHECK(std::filesystem::file_size(f) == 96 + 24 + 48 * 2);  // the documented layout

@@ -222,14 +222,15 @@ void check_tau_max(const SeriesOptions& opts) {
 
 // What made a snapshot, written into it.
 std::string provenance(const DsmcParams& p, const SeriesOptions& opts) {
-  std::string t;
-  add_provenance(t, "roughcool dsmc", "homogeneous Boltzmann-Enskog equation of Walton rough spheres",
-                 "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion,
-                 {{"N", static_cast<double>(p.N)}, {"R0", p.R0}, {"epoch_collisions_per_particle", p.epoch},
-                  {"tau_max", opts.tau_max}});
-  add_provenance(t, "seed", std::to_string(p.seed));
-  add_provenance(t, "stream", std::to_string(p.stream));
-  return t;
+  return snapshot_provenance("dsmc", "homogeneous Boltzmann-Enskog equation of Walton rough spheres",
+                             "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion)
+      .set("N", p.N)
+      .set("R0", p.R0)
+      .set("epoch_collisions_per_particle", p.epoch)
+      .set("tau_max", opts.tau_max)
+      .set("seed", p.seed)
+      .set("stream", p.stream)
+      .lines();
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "byte_codec.hpp"
+#include "roughcool/theory/output_file.hpp"
 
 namespace roughcool::sim {
 

@@ -26,19 +26,20 @@ void validate(const RunOptions& o) {
 namespace {
 
 // What made a snapshot, written into it (the time series carries the same in its metadata).
-std::string snapshot_provenance(const Params& p, const RunOptions& o) {
-  std::string t;
-  add_provenance(t, "roughcool sim", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)",
-                 fmt::format("event-driven MD, {} queue; paper protocol Sec. 3.2",
-                             p.queue == QueueKind::binary_heap ? "binary-heap" : "calendar"),
-                 p.material, p.cohesion,
-                 {{"N", static_cast<double>(p.N)}, {"phi", p.phi}, {"tc", p.tc},
-                  {"equilibration_collisions_per_particle", p.equilibration},
-                  {"epoch_collisions_per_particle", p.epoch}, {"collapse_ratio", p.collapse_ratio},
-                  {"tau_max", o.tau_max}});
-  add_provenance(t, "seed", std::to_string(p.seed));  // exact integers (a double is exact only below 2^53)
-  add_provenance(t, "stream", std::to_string(p.stream));
-  return t;
+std::string provenance(const Params& p, const RunOptions& o) {
+  return snapshot_provenance("sim", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)",
+                             fmt::format("event-driven MD, {} queue; paper protocol Sec. 3.2", enum_name(p.queue)),
+                             p.material, p.cohesion)
+      .set("N", p.N)
+      .set("phi", p.phi)
+      .set("tc", p.tc)
+      .set("equilibration_collisions_per_particle", p.equilibration)
+      .set("epoch_collisions_per_particle", p.epoch)
+      .set("collapse_ratio", p.collapse_ratio)
+      .set("tau_max", o.tau_max)
+      .set("seed", p.seed)
+      .set("stream", p.stream)
+      .lines();
 }
 
 constexpr std::string_view ckpt_magic = "RCSIMCKP";
@@ -144,7 +145,7 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
     if (opts.check) check_or_throw(s);
   };
   static_cast<RunResult&>(res) =
-      run_protocol(sim, opts, snapshot_provenance(params, opts), first_stop, std::move(rows), on_sync, progress,
+      run_protocol(sim, opts, provenance(params, opts), first_stop, std::move(rows), on_sync, progress,
                    opts.checkpoints && !ckpt.empty() ? &plan : nullptr);
   res.tc_elastic = sim.tc_elastic_collisions();
   if (res.stopped_by == RunResult::StoppedBy::collapse) {

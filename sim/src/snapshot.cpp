@@ -11,7 +11,7 @@
 #include <iterator>
 
 #include "roughcool/theory/error.hpp"
-#include "roughcool/version.hpp"
+#include "roughcool/theory/output_file.hpp"
 
 namespace roughcool::sim {
 
@@ -21,48 +21,6 @@ std::uint32_t crc32(const void* data, std::size_t n) {
   boost::crc_32_type c;
   c.process_bytes(data, n);
   return c.checksum();
-}
-
-void write_file_atomically(const std::string& path, const std::string& bytes) {
-  write_file_atomically(path, {std::string_view(bytes)});
-}
-
-void write_file_atomically(const std::string& path, std::initializer_list<std::string_view> parts) {
-  const auto fail = [&] { return InputError(fmt::format("cannot write output file '{}'", path)); };
-  const auto write_all = [&](std::ofstream& out) {
-    for (const std::string_view part : parts) out.write(part.data(), static_cast<std::streamsize>(part.size()));
-    out.flush();
-    return static_cast<bool>(out);
-  };
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::symlink_status(path, ec);
-  if (fs::is_symlink(st)) {  // replace the link's target, keep the link
-    const fs::path target = fs::weakly_canonical(fs::path(path), ec);
-    if (ec) throw fail();
-    write_file_atomically(target.string(), parts);
-    return;
-  }
-  if (fs::is_directory(st)) throw InputError(fmt::format("cannot write output file '{}': it is a directory", path));
-  if (fs::exists(st) && !fs::is_regular_file(st)) {
-    // A device, FIFO or socket (-o /dev/stdout, a named pipe): write into it; a rename would replace the node.
-    std::ofstream out(path, std::ios::binary);
-    if (!write_all(out)) throw fail();
-    return;
-  }
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw fail();
-    if (!write_all(out)) {
-      std::remove(tmp.c_str());
-      throw fail();
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw fail();
-  }
 }
 
 std::string read_file(const std::string& path, const std::string& what) {
@@ -80,7 +38,6 @@ std::string read_file(const std::string& path, const std::string& what) {
 namespace {
 constexpr char magic[8] = {'R', 'C', 'S', 'N', 'A', 'P', '0', '1'};
 constexpr std::uint32_t format_version = 2, fixed_size = 96;
-constexpr const char* version_string = roughcool::version;
 constexpr std::size_t padded(std::size_t m) { return (m + 7) / 8 * 8; }
 
 template <class T>
@@ -95,24 +52,11 @@ T get_at(const std::string& s, std::size_t off) {
 }
 }  // namespace
 
-void add_provenance(std::string& text, const std::string& key, const std::string& value) {
-  text += key;
-  text += ": ";
-  text += value;
-  text += '\n';
-}
-
-void add_provenance(std::string& text, const std::string& program, const std::string& model,
-                    const std::string& method, const Material& m, const Cohesion& c,
-                    std::initializer_list<std::pair<const char*, double>> numbers) {
-  add_provenance(text, "program", program);
-  add_provenance(text, "version", version_string);
-  add_provenance(text, "model", model);
-  add_provenance(text, "method", method);
-  for (const auto& [key, value] : {std::pair<const char*, double>{"eps", m.eps}, {"mu", m.mu}, {"beta0", m.beta0},
-                                   {"beta_min", m.beta_min}, {"q", m.q}, {"cohesion_kappa", c.kappa}})
-    add_provenance(text, key, fmt::format("{}", value));
-  for (const auto& [key, value] : numbers) add_provenance(text, key, fmt::format("{}", value));
+Provenance snapshot_provenance(std::string_view command, const std::string& model, const std::string& method,
+                               const Material& m, const Cohesion& c) {
+  Provenance p = Provenance::for_command(command);
+  p.set("model", model).set("method", method).material(m).set("cohesion_kappa", c.kappa);
+  return p;
 }
 
 void write_snapshot(const std::string& path, const Snapshot& s) {
@@ -136,7 +80,7 @@ void write_snapshot(const std::string& path, const Snapshot& s) {
   std::memcpy(b.data() + H, s.v.data(), 24 * s.N);
   std::memcpy(b.data() + H + 24 * s.N, s.w.data(), 24 * s.N);
   put_at(b, 88, detail::crc32(b.data(), b.size()));
-  detail::write_file_atomically(path, b);
+  write_file_atomically(path, b);
 }
 
 Snapshot read_snapshot(const std::string& path) {

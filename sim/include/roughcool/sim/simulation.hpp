@@ -17,6 +17,7 @@
 
 #include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/collision.hpp"
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
 
@@ -24,6 +25,17 @@ namespace roughcool::sim {
 
 /// Which event queue the engine uses: the O(1) calendar queue (default) or a binary heap (for comparison).
 enum class QueueKind { calendar, binary_heap };
+
+}  // namespace roughcool::sim
+
+template <>
+struct roughcool::EnumNames<roughcool::sim::QueueKind> {
+  static constexpr std::string_view parameter = "queue";
+  static constexpr std::array table{EnumName{sim::QueueKind::calendar, "calendar"},
+                                    EnumName{sim::QueueKind::binary_heap, "heap"}};
+};
+
+namespace roughcool::sim {
 
 /// Everything that defines a run's dynamics. Validated by the Simulation constructor.
 struct Params {

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "roughcool/theory/collision.hpp"  // Material, Cohesion
+#include "roughcool/theory/provenance.hpp"
 
 namespace roughcool::sim {
 
@@ -49,20 +50,14 @@ void write_snapshot(const std::string& path, const Snapshot& s);
 /// Reads and verifies magic, version, size and checksum. Throws InputError on any mismatch.
 Snapshot read_snapshot(const std::string& path);
 
-/// Appends "key: value\n" to a provenance text.
-void add_provenance(std::string& text, const std::string& key, const std::string& value);
-/// Appends program, version, model and method, then the material and cohesion (eps, mu, beta0, beta_min, q,
-/// cohesion_kappa), then each of `numbers` as "key: value" (shortest round-trip form).
-void add_provenance(std::string& text, const std::string& program, const std::string& model,
-                    const std::string& method, const Material& m, const Cohesion& c,
-                    std::initializer_list<std::pair<const char*, double>> numbers);
+/// The start of a snapshot's provenance: program, version, command, model, method, the material and the cohesion
+/// (eps, mu, beta0, beta_min, q, cohesion_kappa); the engine adds its own parameters, seed and stream, and stores
+/// `lines()` in Snapshot::provenance.
+Provenance snapshot_provenance(std::string_view command, const std::string& model, const std::string& method,
+                               const Material& m, const Cohesion& c);
 
 namespace detail {
 std::uint32_t crc32(const void* data, std::size_t n);
-/// Writes bytes to `path` through `path.tmp` and rename(2); InputError on failure.
-void write_file_atomically(const std::string& path, const std::string& bytes);
-/// The same for the concatenation of `parts`, without building it in memory.
-void write_file_atomically(const std::string& path, std::initializer_list<std::string_view> parts);
 /// Whole file; InputError naming `what` if it cannot be read.
 std::string read_file(const std::string& path, const std::string& what);
 }  // namespace detail
