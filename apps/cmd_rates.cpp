@@ -62,7 +62,7 @@ RatesResult run_rates(const RatesArgs& a) {
     throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);
 
   const double alpha = a.R / (m.q * a.T);
-  const double sqrtT = std::sqrt(a.T), t32 = a.T * sqrtT;
+  const double sqrtT = std::sqrt(a.T);
   Provenance meta = Provenance::for_command("rates");
   meta.material(m).set("T", a.T).set("R", a.R).set("alpha", json_number(alpha));
   meta.set("model", "homogeneous cooling state, Eq. (18) (Gaussian velocities and spins)");
@@ -85,10 +85,11 @@ RatesResult run_rates(const RatesArgs& a) {
     case RateMethod::quadrature: {
       const QuadratureOptions qo;
       const QuadratureRates r = hcs_reduced_rates_quadrature(m, alpha, qo);
+      validate_state(a.T, 0.0);  // T^{3/2} stays finite; R only enters through alpha, which the quadrature takes
       aT = r.reduced.trans;
       aR = r.reduced.rot;
-      dT = t32 * aT;
-      dR = t32 * aR;
+      dT = a.T * sqrtT * aT;
+      dR = a.T * sqrtT * aR;
       dlnT = sqrtT * aT;
       meta.set("tolerance", qo.rel_tol).set("error_estimate", r.rel_error).set("intervals", r.intervals);
       meta.set("quadrature", "GSL QAG, 61-point Gauss-Kronrod, in the impact angle (paper Appendix)");

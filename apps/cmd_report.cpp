@@ -87,12 +87,14 @@ void write_report(const ReportResult& r, const ReportArgs& a) {
   if (a.json) {
     nlohmann::ordered_json zeros = nlohmann::ordered_json::array();
     for (const auto& z : report.asymptotic().zeros) zeros.push_back(z.k);
+    // One replica has no standard error: null, not 0.
+    const auto se = [&](double x) { return c.replicas > 1 ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
     print_json(report.provenance(), {{"report", c.out_dir + "/report.md"},
                                 {"phase", m.beta_min > -1 ? "haff (floor)" : std::string(enum_name(report.asymptotic().phase))},
                                 {"k", zeros},
                                 {"tau", last.tau},
-                                {"T_sim", last.T_sim}, {"T_se", last.T_se}, {"T_theory", last.T_theory},
-                                {"R_sim", last.R_sim}, {"R_se", last.R_se}, {"R_theory", last.R_theory},
+                                {"T_sim", last.T_sim}, {"T_se", se(last.T_se)}, {"T_theory", last.T_theory},
+                                {"R_sim", last.R_sim}, {"R_se", se(last.R_se)}, {"R_theory", last.R_theory},
                                 {"spin_kurtosis", report.spin().kurtosis_component},
                                 {"spin_top1_energy_share", report.spin().top1_energy_fraction},
                                 {"collisions", report.collisions()}});

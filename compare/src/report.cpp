@@ -151,10 +151,12 @@ void Report::write() const {
   // comparison table
   std::string csv = header("theory vs simulation");
   csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory,T_dsmc,T_dsmc_se,R_dsmc,R_dsmc_se\n";
+  // One replica has no standard error: its cells stay empty (an empty cell is "no value", 0 would claim one).
+  const auto se = [this](double x) { return c_.replicas > 1 ? fmt::format("{:.4g}", x) : std::string(); };
   for (const auto& r : rows_)
-    csv += fmt::format("{:.10g},{:.10g},{:.4g},{:.10g},{:.4g},{:.10g},{:.10g},{:.10g},{:.4g},{:.10g},{:.4g}\n", r.tau,
-                       r.T_sim, r.T_se, r.R_sim, r.R_se, r.T_theory, r.R_theory, r.T_dsmc, r.T_dsmc_se, r.R_dsmc,
-                       r.R_dsmc_se);
+    csv += fmt::format("{:.10g},{:.10g},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{},{:.10g},{}\n", r.tau, r.T_sim,
+                       se(r.T_se), r.R_sim, se(r.R_se), r.T_theory, r.R_theory, r.T_dsmc, se(r.T_dsmc_se), r.R_dsmc,
+                       se(r.R_dsmc_se));
   write_text(dir / "comparison.csv", csv);
   std::string hcsv = header(fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
   hcsv += "ln_abs_omega,density,maxwell,lognormal\n";

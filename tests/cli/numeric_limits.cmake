@@ -27,6 +27,8 @@ roughcool_cli_test(cool_points_1e8_range 2 "points = 100000000 is out of range: 
 roughcool_cli_test(rates_T_1e300_range 2 "T = 1e\\+300 is out of range: allowed \\(0, 1e200\\]" rates --T 1e300)
 roughcool_cli_test(rates_montecarlo_T_1e300_range 2 "T = 1e\\+300 is out of range: allowed \\(0, 1e200\\]"
                    rates --T 1e300 --method montecarlo --samples 1000)
+roughcool_cli_test(rates_quadrature_T_1e300_range 2 "T = 1e\\+300 is out of range: allowed \\(0, 1e200\\]"
+                   rates --T 1e300 --method quadrature)
 
 # Extreme ratios: the quadrature at alpha = 2.5e300 and Monte Carlo at alpha = 2.5e40 against the closed form
 # (a_R ~ -5.8987e149 and -5.8987e19: -2 alpha A with A ~ alpha^{-1/2} in the sliding range).

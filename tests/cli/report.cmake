@@ -24,3 +24,7 @@ add_test(NAME cli_report_gnuplot_warnings_not_on_stderr
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh 0 "wrote" --no-stderr -- $<TARGET_FILE:roughcool>
           report --mu 0 --N 400 --dsmc-N 0 --tau-max 0.2 --replicas 1 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_gnuplot
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# One replica has no standard error: JSON null and empty CSV cells, never a 0 that reads as an exact value.
+roughcool_cli_test(report_one_replica_se_null 0 "\"T_se\":null,.*\"R_se\":null" report --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_null)
+roughcool_cli_file_test(report_one_replica_csv_se_empty ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_csv/comparison.csv "\n0\\.5,[^,]+,,[^,]+,,"
+                        report --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_csv)
