@@ -88,25 +88,8 @@ void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
   c->add_option("--cohesion", o->kappa,
                 "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5); 0 = plain Coulomb friction")
       ->capture_default_str();
-  c->add_option("--tau-max", o->run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
-  c->add_option("--seed", o->p.seed, "random seed (replica k uses stream id k)")
-      ->check(seed_value("seed"))
-      ->capture_default_str();
-  c->add_option("--replicas", o->replicas,
-                "independent replicas (stream ids 0..M-1); M > 1 writes means and standard errors")
-      ->capture_default_str();
-  c->add_option("--threads", o->threads, "threads for replicas (0 = all cores); results do not depend on it")
-      ->capture_default_str();
-  c->add_option("--out", o->run.dir, "output directory (series.csv, snapshots)")->required();
-  c->add_option("--snapshot-tau", o->run.snapshot_tau,
-                "write all (v, omega) at these tau values (binary format of roughcool sim, docs/sim.md)")
-      ->delimiter(',');
-  c->add_option("--points-per-decade", o->run.points_per_decade, "time-series points per decade of tau")
-      ->capture_default_str();
-  c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
   c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
-  c->add_flag("--force", o->force, "replace the files of another run in OUT (otherwise such a directory is refused)");
-  c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
+  add_series_options(*c, {o->run, o->p.seed, o->replicas, o->threads, o->force, o->json}, "series.csv, snapshots");
 }
 
 const RegisterCommand reg = command<DsmcArgs, DsmcResult>(

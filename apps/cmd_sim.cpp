@@ -218,24 +218,8 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
                 "t_c model duration in units of tau: a collision involving a sphere that collided less than t_c "
                 "ago is elastic and smooth (eps = 1, beta = -1); 0 = off")
       ->capture_default_str();
-  c->add_option("--tau-max", o->run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
-  c->add_option("--seed", o->p.seed, "random seed (replica k uses stream id k)")
-      ->check(seed_value("seed"))
-      ->capture_default_str();
-  c->add_option("--replicas", o->replicas, "independent replicas (stream ids 0..M-1); M > 1 writes means and "
-                                           "standard errors")
-      ->capture_default_str();
-  c->add_option("--threads", o->threads, "threads for replicas (0 = all cores); results do not depend on it")
-      ->capture_default_str();
   c->add_flag("--check", o->run.check,
               "check invariants (no overlaps, momentum, energy bookkeeping) at every synchronisation point");
-  c->add_option("--out", o->run.dir, "output directory (timeseries.csv, checkpoint.bin, snapshots)")->required();
-  c->add_option("--snapshot-tau", o->run.snapshot_tau,
-                "write all (v, omega) at these tau values (binary format, docs/sim.md)")
-      ->delimiter(',');
-  c->add_option("--points-per-decade", o->run.points_per_decade, "time-series points per decade of tau")
-      ->capture_default_str();
-  c->add_option("--tau-first", o->run.tau_first, "first nonzero tau of the time series")->capture_default_str();
   c->add_option("--equilibration", o->p.equilibration,
                 "collisions per particle as elastic smooth spheres before the switch")
       ->capture_default_str();
@@ -248,12 +232,12 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
   c->add_option("--checkpoint-every", o->run.checkpoint_seconds,
                 "seconds of wall time between checkpoints (0 = at every synchronisation point)")
       ->capture_default_str();
-  c->add_flag("--json", o->json, "also print one JSON object on stdout: metadata, the last row, the file written");
-  auto* resume = c->add_flag("--resume", o->run.resume,
-                             "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run); --tau-max at "
-                             "least that of the run that wrote it");
-  c->add_flag("--force", o->force, "replace the files of another run in OUT (otherwise such a directory is refused)")
-      ->excludes(resume);
+  CLI::Option* force = add_series_options(*c, {o->run, o->p.seed, o->replicas, o->threads, o->force, o->json},
+                                          "timeseries.csv, checkpoint.bin, snapshots");
+  c->add_flag("--resume", o->run.resume,
+              "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run); --tau-max at least that of "
+              "the run that wrote it")
+      ->excludes(force);
   add_enum_option(*c, "--queue", o->p.queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)");
 }
 

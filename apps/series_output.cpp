@@ -22,6 +22,28 @@ Table series_table(const std::vector<sim::RunResult>& results, Provenance& meta)
   return t;
 }
 
+CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::string& files) {
+  c.add_option("--tau-max", a.run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
+  c.add_option("--seed", a.seed, "random seed (replica k uses stream id k)")
+      ->check(seed_value("seed"))
+      ->capture_default_str();
+  c.add_option("--replicas", a.replicas,
+               "independent replicas (stream ids 0..M-1); M > 1 writes means and standard errors")
+      ->capture_default_str();
+  c.add_option("--threads", a.threads, "threads for replicas (0 = all cores); results do not depend on it")
+      ->capture_default_str();
+  c.add_option("--out", a.run.dir, "output directory (" + files + ")")->required();
+  c.add_option("--snapshot-tau", a.run.snapshot_tau,
+               "write all (v, omega) at these tau values (binary format, docs/sim.md)")
+      ->delimiter(',');
+  c.add_option("--points-per-decade", a.run.points_per_decade, "time-series points per decade of tau")
+      ->capture_default_str();
+  c.add_option("--tau-first", a.run.tau_first, "first nonzero tau of the time series")->capture_default_str();
+  c.add_flag("--json", a.json, "also print one JSON object on stdout: metadata, the last row, the file written");
+  return c.add_flag("--force", a.force,
+                    "replace the files of another run in OUT (otherwise such a directory is refused)");
+}
+
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json) {
   for (const auto& row : t.rows)
     for (double x : row)

@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "cli_common.hpp"
 #include "output.hpp"
 #include "roughcool/sim/run.hpp"
 
@@ -13,6 +16,19 @@ namespace roughcool::app {
 Table series_table(const std::vector<sim::RunResult>& results, Provenance& meta);
 /// One replica's rows.
 Table replica_rows(const sim::RunResult& result);
+/// What the simulation commands (sim, dsmc) set alike: the time series, the replicas and the output directory.
+struct SeriesArgs {
+  sim::SeriesOptions& run;
+  std::uint64_t& seed;
+  int& replicas;
+  int& threads;
+  bool& force;
+  bool& json;
+};
+/// Adds --tau-max, --seed, --replicas, --threads, --out (whose help lists `files`), --snapshot-tau,
+/// --points-per-decade, --tau-first, --force and --json; returns --force (sim's --resume excludes it).
+CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::string& files);
+
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);
 

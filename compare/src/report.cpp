@@ -230,7 +230,7 @@ void Report::write() const {
                       r.T_sim, error_bar(r.T_se), r.T_theory, fmt_ratio(r.T_sim, r.T_theory),
                       fmt_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
                       fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
-  if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas, `--replicas`).\n";
+  if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas).\n";
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   if (!std::isfinite(spin_.kurtosis_component))
     md += "Every angular velocity is exactly 0 (mu = 0 with R(0) = 0 makes no spin), so the spin statistics are "

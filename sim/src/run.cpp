@@ -20,6 +20,8 @@ namespace roughcool::sim {
 
 void validate(const RunOptions& o) {
   validate(static_cast<const SeriesOptions&>(o));
+  if (o.tau_max > sim_max_tau)
+    throw InvalidParameter("tau-max", fmt::format("(0, {:g}] for the event-driven simulation", sim_max_tau), o.tau_max);
   if (!(o.checkpoint_seconds >= 0.0)) throw InvalidParameter("checkpoint-every", "[0, inf) seconds", o.checkpoint_seconds);
 }
 

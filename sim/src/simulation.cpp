@@ -30,10 +30,10 @@ void validate(const Params& p) {
   if (p.N > (std::size_t{1} << 30)) throw InvalidParameter("N", "an integer <= 2^30", static_cast<double>(p.N));
   detail::check_memory("N", p.N, sim_bytes_per_sphere, 1);
   // Below 1e-4 a free flight crosses hundreds of cells and a run takes hours for no new physics: the dilute
-  // (Boltzmann) limit is what `roughcool dsmc` computes.
+  // (Boltzmann) limit is what DSMC (dsmc.hpp) computes.
   const double pmax = max_lattice_phi(p.N);
   if (!(p.phi >= min_phi))
-    throw InvalidParameter("phi", fmt::format("[{}, {:.6g}] (N = {}; more dilute: roughcool dsmc)", min_phi, pmax, p.N),
+    throw InvalidParameter("phi", fmt::format("[{}, {:.6g}] (N = {}; the dilute limit is DSMC's)", min_phi, pmax, p.N),
                            p.phi);
   if (!(p.phi <= pmax))
     throw InvalidParameter("phi", fmt::format("[{}, {:.6g}] (simple-cubic lattice start with N = {})", min_phi, pmax, p.N),
@@ -50,8 +50,9 @@ void validate(const Params& p) {
   if (!(p.cohesion.kappa >= 0.0 && std::isfinite(p.cohesion.kappa)))
     throw InvalidParameter("cohesion", "[0, inf)", p.cohesion.kappa);
   if (!(p.tc >= 0.0 && std::isfinite(p.tc))) throw InvalidParameter("tc", "[0, inf)", p.tc);
-  if (!(p.equilibration >= 0.0 && std::isfinite(p.equilibration)))
-    throw InvalidParameter("equilibration", "[0, inf) collisions per particle", p.equilibration);
+  if (!(p.equilibration >= 0.0 && p.equilibration <= sim_max_equilibration))
+    throw InvalidParameter("equilibration", fmt::format("[0, {:g}] collisions per particle", sim_max_equilibration),
+                           p.equilibration);
   if (!(p.epoch >= 1.0 && std::isfinite(p.epoch)))
     throw InvalidParameter("epoch", "[1, inf) collisions per particle", p.epoch);
   if (!(p.collapse_ratio > 1.0)) throw InvalidParameter("collapse_ratio", "(1, inf]", p.collapse_ratio);

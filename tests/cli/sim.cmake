@@ -4,3 +4,7 @@ roughcool_cli_test(sim_seed_negative 2 "seed = -1 is out of range" sim --seed -1
 roughcool_cli_test(sim_N_scientific 0 "\"N\":100," sim --N 1e2 --tau-max 0.1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_N_1e2)
 # --queue is an enum option like every other: an unknown name lists the allowed ones.
 roughcool_cli_test(sim_unknown_queue_lists_names 2 "--queue: queue = list is out of range: allowed calendar or heap" sim --queue list --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_bad_queue)
+# Runs whose cost has no bound are refused before they start (they ran for minutes): tau-max beyond 1e18, an
+# equilibration beyond 1e6 collisions per particle.
+roughcool_cli_test(sim_tau_max_unbounded 2 "tau-max = 1e\\+23 is out of range: allowed \\(0, 1e\\+18\\]" sim --N 100 --tau-max 1e23 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_unbounded)
+roughcool_cli_test(sim_equilibration_unbounded 2 "equilibration = 1000000000000 is out of range: allowed \\[0, 1e\\+06\\]" sim --N 100 --tau-max 1 --equilibration 1e12 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_unbounded)

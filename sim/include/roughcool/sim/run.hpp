@@ -23,6 +23,10 @@ struct RunOptions : SeriesOptions {
   std::function<void(const Params&, const std::vector<Row>&)> on_checkpoint;
 };
 
+/// Longest run: beyond it the run time grows by ~8x per decade of tau even at N = 100 (measured: 0.1 s at 1e20,
+/// 4 s at 1e22), for no new physics.
+inline constexpr double sim_max_tau = 1e18;
+
 /// Throws InvalidParameter for bad options.
 void validate(const RunOptions& o);
 

@@ -37,6 +37,9 @@ struct roughcool::EnumNames<roughcool::sim::QueueKind> {
 
 namespace roughcool::sim {
 
+/// Most collisions per particle of the elastic equilibration before the switch (the paper's protocol needs ~100).
+inline constexpr double sim_max_equilibration = 1e6;
+
 /// Everything that defines a run's dynamics. Validated by the Simulation constructor.
 struct Params {
   std::size_t N = 3250;                 ///< number of spheres, >= 2 (and a box of side >= 5 diameters)
