@@ -44,8 +44,8 @@ Material MaterialOptions::get() const {
 std::vector<CLI::Option*> TimeGridOptions::add_to(CLI::App& cmd) {
   return {cmd.add_option("--tau-min", tau_min, "first output time of the log-spaced grid, > 0")->capture_default_str(),
           cmd.add_option("--tau-max", tau_max, "last output time of the log-spaced grid, > tau-min")->capture_default_str(),
-          cmd.add_option("--points", points, "number of log-spaced output times, >= 2")
-              ->transform(count_in_range("points", 2))
+          cmd.add_option("--points", points, fmt::format("number of log-spaced output times, in [2, {}]", max_output_times))
+              ->transform(count_in_range("points", 2, static_cast<double>(max_output_times)))
               ->capture_default_str()};
 }
 
@@ -68,7 +68,7 @@ void require_range(const std::string& name, double value, double lo, double hi, 
 }
 
 CLI::Validator count_in_range(const std::string& name, double lo, double hi) {
-  const std::string range = hi == 1073741824.0 ? fmt::format("[{}, 2^30]", lo) : fmt::format("[{}, {:g}]", lo, hi);
+  const std::string range = hi == 1073741824.0 ? fmt::format("[{}, 2^30]", lo) : fmt::format("[{}, {:.0f}]", lo, hi);
   return CLI::Validator(
       [name, lo, hi, range](std::string& text) -> std::string {
         double x = 0;

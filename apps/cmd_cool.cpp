@@ -79,7 +79,7 @@ void add_cool_options(CLI::App& cmd, CoolArgs& a) {
   CoolArgs* args = &a;
   args->material.add_to(*c);
   c->add_option("--T0", args->T0, "initial translational temperature T(0) (units of T_tr(0)), > 0")->capture_default_str();
-  c->add_option("--R0", args->R0, "initial rotational temperature R(0) = T_rot(0)/T_tr(0), >= 0")->capture_default_str();
+  c->add_option("--R0", args->R0, fmt::format("initial rotational temperature R(0) = T_rot(0)/T_tr(0), in [0, {:g} T0]", max_initial_ratio))->capture_default_str();
   auto* tau = c->add_option("--tau", args->tau, "output times, comma separated, strictly increasing, >= 0 (instead of "
                                                 "the log-spaced grid of --tau-min, --tau-max, --points)")
                   ->delimiter(',');

@@ -37,7 +37,7 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
-  if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
+  sim::validate_replicas(o.replicas, o.threads);
   sim::validate(o.p);
   sim::validate(o.run);
   sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
@@ -48,8 +48,7 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
 
   Provenance meta = Provenance::for_command("dsmc");
   meta.material(o.p.material)
-      .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31); spatially "
-                    "homogeneous Boltzmann-Enskog equation (molecular chaos)")
+      .set("model", sim::dsmc_model)
       .set("method", "DSMC (homogeneous Boltzmann-Enskog)")
       .set("scheme", "Bird time counter; pair rate C max(0,-v12.n), C = 3 sqrt(pi)/(4(N-1)); strict majorant "
                      "w_max = 2 max|v_i|; Lambert-law normals; velocity rescaling every epoch")
@@ -83,7 +82,7 @@ void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
   c->add_option("--N", o->N, "number of simulated particles (>= 2); statistical errors scale as 1/sqrt(N)")
       ->transform(count_in_range("N", 2))
       ->capture_default_str();
-  c->add_option("--R0", o->p.R0, "initial rotational temperature T_rot(0)/T_tr(0) (Maxwellian spins), >= 0")
+  c->add_option("--R0", o->p.R0, fmt::format("initial rotational temperature T_rot(0)/T_tr(0) (Maxwellian spins), in [0, {:g}]", sim::dsmc_max_R0))
       ->capture_default_str();
   c->add_option("--cohesion", o->kappa,
                 "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5); 0 = plain Coulomb friction")

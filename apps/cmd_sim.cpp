@@ -95,7 +95,7 @@ SimResult run_sim(const SimArgs& args) {
   o.p.N = o.N;
   o.p.material = o.mat.get();
   o.p.cohesion.kappa = o.kappa;
-  if (o.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", o.replicas);
+  sim::validate_replicas(o.replicas, o.threads);
   sim::validate(o.p);
   sim::validate(o.run);
   sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
@@ -105,7 +105,7 @@ SimResult run_sim(const SimArgs& args) {
 
   Provenance meta = Provenance::for_command("sim");
   meta.material(o.p.material)
-      .set("model", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)")
+      .set("model", sim::event_driven_model)
       .set("method", fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
                                  "velocity rescaling; paper protocol Sec. 3.2",
                                  enum_name(o.p.queue)))

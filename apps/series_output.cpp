@@ -28,7 +28,8 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
       ->check(seed_value("seed"))
       ->capture_default_str();
   c.add_option("--replicas", a.replicas,
-               "independent replicas (stream ids 0..M-1); M > 1 writes means and standard errors")
+               "independent replicas (stream ids 0..M-1), at most " + std::to_string(sim::max_replicas) +
+                   "; M > 1 writes means and standard errors")
       ->capture_default_str();
   c.add_option("--threads", a.threads, "threads for replicas (0 = all cores); results do not depend on it")
       ->capture_default_str();

@@ -120,7 +120,7 @@ TEST_CASE("protocol: replica means and standard errors, over the rows every repl
   CHECK(m[1][4] == Approx(2 * std::sqrt(7.0 / 3.0)));
   CHECK(m[1][5] == Approx(10.0));
   CHECK(m[1][6] == 0.0);
-  CHECK_THROWS_AS(detail::validate_replicas(max_replicas + 1, 0), InvalidParameter);
+  CHECK_THROWS_AS(validate_replicas(max_replicas + 1, 0), InvalidParameter);
 }
 
 TEST_CASE("protocol: checkpoint framing round trip, corruption and directories refused") {

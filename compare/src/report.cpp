@@ -36,7 +36,7 @@ sim::Params simulation_params(const ReportConfig& c) {
 Report::Report(ReportConfig config) : c_(std::move(config)) {
   validate(c_.material);
   sim::validate(simulation_params(c_));  // before anything is written
-  if (c_.replicas < 1) throw InvalidParameter("replicas", "an integer >= 1", c_.replicas);
+  sim::validate_replicas(c_.replicas, c_.threads);
   if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau_max", "(0, inf)", c_.tau_max);
   if (!(c_.histogram_bins >= 1 && c_.histogram_bins <= max_histogram_bins))
     throw InvalidParameter("histogram_bins", fmt::format("an integer in [1, {}]", max_histogram_bins), c_.histogram_bins);

@@ -222,7 +222,7 @@ void check_tau_max(const SeriesOptions& opts) {
 
 // What made a snapshot, written into it.
 std::string provenance(const DsmcParams& p, const SeriesOptions& opts) {
-  return snapshot_provenance("dsmc", "homogeneous Boltzmann-Enskog equation of Walton rough spheres",
+  return snapshot_provenance("dsmc", dsmc_model,
                              "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion)
       .set("N", p.N)
       .set("R0", p.R0)
@@ -244,7 +244,7 @@ RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts) {
 }
 
 std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas, int threads) {
-  detail::validate_replicas(replicas, threads);
+  validate_replicas(replicas, threads);
   validate(p);
   validate(opts);
   check_tau_max(opts);

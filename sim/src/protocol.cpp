@@ -79,6 +79,12 @@ std::vector<std::vector<double>> replica_means(const std::vector<const std::vect
   return out;
 }
 
+void validate_replicas(int replicas, int threads) {
+  if (replicas < 1 || replicas > max_replicas)
+    throw InvalidParameter("replicas", fmt::format("an integer in [1, {}]", max_replicas), replicas);
+  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
+}
+
 namespace detail {
 
 std::vector<StopPoint> stop_points(const SeriesOptions& opts) {
@@ -133,15 +139,10 @@ std::string make_replica_dir(const std::string& dir, int k) {
   const std::string d = (std::filesystem::path(dir) / fmt::format("replica_{:03d}", k)).string();
   std::error_code ec;
   std::filesystem::create_directories(d, ec);
-  if (ec) throw InputError(fmt::format("cannot create directory '{}'", d));
+  if (ec) throw InputError(fmt::format("cannot create directory '{}': {}", d, ec.message()));
   return d;
 }
 
-void validate_replicas(int replicas, int threads) {
-  if (replicas < 1 || replicas > max_replicas)
-    throw InvalidParameter("replicas", fmt::format("an integer in [1, {}]", max_replicas), replicas);
-  if (threads < 0) throw InvalidParameter("threads", "an integer >= 0 (0 = all cores)", threads);
-}
 
 double physical_memory_bytes() {
   const long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);

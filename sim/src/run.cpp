@@ -29,7 +29,7 @@ namespace {
 
 // What made a snapshot, written into it (the time series carries the same in its metadata).
 std::string provenance(const Params& p, const RunOptions& o) {
-  return snapshot_provenance("sim", "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)",
+  return snapshot_provenance("sim", event_driven_model,
                              fmt::format("event-driven MD, {} queue; paper protocol Sec. 3.2", enum_name(p.queue)),
                              p.material, p.cohesion)
       .set("N", p.N)
@@ -160,7 +160,7 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
 
 std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& opts, int replicas, int threads,
                                        const Progress& progress) {
-  detail::validate_replicas(replicas, threads);
+  validate_replicas(replicas, threads);
   validate(params);
   validate(opts);
   detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));

@@ -26,4 +26,4 @@ roughcool_cli_test(rates_empty_mu_refused 2 "--mu: an empty value is not allowed
 roughcool_cli_test(rates_empty_beta0_refused 2 "--beta0: an empty value is not allowed" rates --beta0 <empty>)
 roughcool_cli_test(rates_empty_seed_refused 2 "--seed: an empty value is not allowed" rates --method montecarlo --seed <empty>)
 # --samples 1e12 ran for hours: refused above the documented limit.
-roughcool_cli_test(rates_samples_above_limit_refused 2 "samples = 1e12 is out of range: allowed an integer in \\[2, 1e\\+09\\]" rates --method montecarlo --samples 1e12)
+roughcool_cli_test(rates_samples_above_limit_refused 2 "samples = 1e12 is out of range: allowed an integer in \\[2, 1000000000\\]" rates --method montecarlo --samples 1e12)

@@ -39,6 +39,10 @@ void validate(const DsmcParams& p);
 inline constexpr double dsmc_bytes_per_particle = 150;
 /// Largest R0 = T_rot(0)/T_tr(0): the first collisions heat the translation to about R0, and the collisions per
 /// unit tau grow like sqrt(R0) (R0 = 1e6: a thousand times those of R0 = 0).
+/// The model DSMC solves, as every output records it.
+inline constexpr const char* dsmc_model =
+    "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31); spatially homogeneous "
+    "Boltzmann-Enskog equation (molecular chaos)";
 inline constexpr double dsmc_max_R0 = 1e6;
 
 /// Pair rate constant C of the kernel C max(0, -v12.n) (n uniform on the sphere), in units of tau:

@@ -140,6 +140,9 @@ std::vector<std::vector<double>> replica_means(const std::vector<Result>& result
   return replica_means(rows);
 }
 
+/// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
+void validate_replicas(int replicas, int threads);
+
 namespace detail {
 
 /// The times the protocol stops at: the time-series grid and the snapshot times, merged.
@@ -159,8 +162,6 @@ std::size_t resume_stop(const std::vector<StopPoint>& stops, double tau, std::si
 void for_each_replica(int replicas, int threads, const std::function<void(int)>& job);
 /// dir/replica_kkk, created; InputError if it cannot be.
 std::string make_replica_dir(const std::string& dir, int k);
-/// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
-void validate_replicas(int replicas, int threads);
 /// Memory of the machine in bytes (0 if unknown).
 double physical_memory_bytes();
 /// InvalidParameter naming `name` (a count, at `count`) unless `concurrent` runs of `count` objects of about
@@ -289,7 +290,7 @@ RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& pro
 /// so they do not depend on the thread count. The first exception in replica order is rethrown after all ended.
 template <class Result, class Job>
 std::vector<Result> run_on_replicas(int replicas, int threads, Job&& job) {
-  detail::validate_replicas(replicas, threads);
+  validate_replicas(replicas, threads);
   std::vector<Result> results(static_cast<std::size_t>(replicas));
   detail::for_each_replica(replicas, threads, [&](int k) { results[static_cast<std::size_t>(k)] = job(k); });
   return results;

@@ -37,6 +37,9 @@ struct roughcool::EnumNames<roughcool::sim::QueueKind> {
 
 namespace roughcool::sim {
 
+/// The model the event-driven simulation solves, as every output records it.
+inline constexpr const char* event_driven_model =
+    "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31)";
 /// Most collisions per particle of the elastic equilibration before the switch (the paper's protocol needs ~100).
 inline constexpr double sim_max_equilibration = 1e6;
 
