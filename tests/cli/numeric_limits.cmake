@@ -35,3 +35,6 @@ roughcool_cli_test(rates_quadrature_T_1e300_range 2 "T = 1e\\+300 is out of rang
 roughcool_cli_test(rates_quadrature_R_1e300 0 "\"a_T\":0\\.178125[0-9]*,\"a_R\":-5\\.89866178[0-9]*e\\+149"
                    rates --R 1e300 --method quadrature --json)
 roughcool_cli_test(rates_montecarlo_R_1e40 0 "\"a_R\":-5\\.9[0-9]*e\\+19" rates --R 1e40 --method montecarlo --samples 100000 --json)
+# A fixed rk4 step too small to reach the last output within the step budget is refused up front (it ended in
+# exit 1 with the integrator's message after 1e7 steps).
+roughcool_cli_test(cool_rk4_step_too_small 2 "--rk4-step: rk4_step = 1e-300 is out of range: allowed \\[" cool --method rk4 --rk4-step 1e-300 --points 3)

@@ -107,6 +107,16 @@ void check_inputs(const Material& m, double T0, double R0, std::span<const doubl
     if (!(tau_out[i] >= 0.0) || !std::isfinite(tau_out[i])) throw InvalidParameter("tau", "finite values >= 0", tau_out[i]);
     if (i > 0 && !(tau_out[i] > tau_out[i - 1])) throw InvalidParameter("tau", "strictly increasing values", tau_out[i]);
   }
+  // A fixed step too small to cross s = ln(sqrt(T0) tau) from the Taylor start (tau = 1e-7/sqrt(T0)) to the last
+  // output within max_steps steps is refused up front, rather than failing after max_steps steps.
+  if (o.method == OdeMethod::rk4 && !tau_out.empty() && tau_out.back() > 0.0) {
+    const double span = std::max(std::log(std::sqrt(T0) * tau_out.back()) - std::log(1e-7), 1.0);
+    const double min_step = span / static_cast<double>(o.max_steps);
+    if (!(o.rk4_step >= min_step && std::isfinite(o.rk4_step)))
+      throw InvalidParameter("rk4_step", fmt::format("[{:.3g}, inf) ({} steps at most over s in [ln 1e-7, {:.4g}])",
+                                                     min_step, o.max_steps, span + std::log(1e-7)),
+                             o.rk4_step);
+  }
 }
 
 // T and R are computed as logarithms; a value a double cannot hold (T ~ 1e-600 at tau = 1e300 on Haff's law, or R
