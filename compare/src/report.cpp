@@ -152,11 +152,14 @@ void Report::write() const {
   std::string csv = header("theory vs simulation");
   csv += "tau,T_sim,T_se,R_sim,R_se,T_theory,R_theory,T_dsmc,T_dsmc_se,R_dsmc,R_dsmc_se\n";
   // One replica has no standard error: its cells stay empty (an empty cell is "no value", 0 would claim one).
+  // Without DSMC its cells stay empty too.
   const auto se = [this](double x) { return c_.replicas > 1 ? fmt::format("{:.4g}", x) : std::string(); };
+  const auto dsmc = [this](double x) { return c_.dsmc_N > 0 ? fmt::format("{:.10g}", x) : std::string(); };
+  const auto dsmc_se = [&](double x) { return c_.dsmc_N > 0 ? se(x) : std::string(); };
   for (const auto& r : rows_)
-    csv += fmt::format("{:.10g},{:.10g},{},{:.10g},{},{:.10g},{:.10g},{:.10g},{},{:.10g},{}\n", r.tau, r.T_sim,
-                       se(r.T_se), r.R_sim, se(r.R_se), r.T_theory, r.R_theory, r.T_dsmc, se(r.T_dsmc_se), r.R_dsmc,
-                       se(r.R_dsmc_se));
+    csv += fmt::format("{:.10g},{:.10g},{},{:.10g},{},{:.10g},{:.10g},{},{},{},{}\n", r.tau, r.T_sim, se(r.T_se),
+                       r.R_sim, se(r.R_se), r.T_theory, r.R_theory, dsmc(r.T_dsmc), dsmc_se(r.T_dsmc_se),
+                       dsmc(r.R_dsmc), dsmc_se(r.R_dsmc_se));
   write_text(dir / "comparison.csv", csv);
   std::string hcsv = header(fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
   hcsv += "ln_abs_omega,density,maxwell,lognormal\n";
@@ -224,12 +227,14 @@ void Report::write() const {
   md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   // With one replica there is no spread to estimate: the error column says so instead of "0".
+  // Without DSMC (dsmc_N = 0) its columns say so instead of a ratio of 0.
+  const auto dsmc_ratio = [&](double a, double b) { return c_.dsmc_N > 0 ? fmt_ratio(a, b) : std::string("-"); };
   const auto error_bar = [&](double se) { return c_.replicas > 1 ? fmt::format("{:.2g}", se) : std::string("-"); };
   for (const auto& r : rows_)
     md += fmt::format("| {:.4g} | {:.5g} | {} | {:.5g} | {} | {} | {:.5g} | {} | {:.5g} | {} | {} |\n", r.tau,
                       r.T_sim, error_bar(r.T_se), r.T_theory, fmt_ratio(r.T_sim, r.T_theory),
-                      fmt_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
-                      fmt_ratio(r.R_sim, r.R_theory), fmt_ratio(r.R_dsmc, r.R_theory));
+                      dsmc_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
+                      fmt_ratio(r.R_sim, r.R_theory), dsmc_ratio(r.R_dsmc, r.R_theory));
   if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas).\n";
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   if (!std::isfinite(spin_.kurtosis_component))

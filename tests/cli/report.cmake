@@ -28,3 +28,6 @@ add_test(NAME cli_report_gnuplot_warnings_not_on_stderr
 roughcool_cli_test(report_one_replica_se_null 0 "\"T_se\":null,.*\"R_se\":null" report --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_null)
 roughcool_cli_file_test(report_one_replica_csv_se_empty ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_csv/comparison.csv "\n0\\.5,[^,]+,,[^,]+,,"
                         report --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_se_csv)
+# Without DSMC (--dsmc-N 0) its columns are empty and its ratios "-", never a measured-looking 0.
+roughcool_cli_file_test(report_no_dsmc_csv_empty ${CMAKE_CURRENT_BINARY_DIR}/cli_report_no_dsmc/comparison.csv "\n0\\.5,([^,]+,){6},,,,\n"
+                        report --N 400 --dsmc-N 0 --tau-max 0.5 --replicas 2 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_no_dsmc)
