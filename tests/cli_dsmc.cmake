@@ -60,6 +60,11 @@ if(EXISTS ${WORK}/bad)
 endif()
 # A new run into the directory of another run is refused; --force replaces its files.
 run_bad("directory of another run" ${common} --tau-max 5 --out ${WORK}/one)
+# DSMC leaves no checkpoint: the refusal must not offer to resume the run.
+execute_process(COMMAND ${EXE} dsmc ${common} --tau-max 5 --out ${WORK}/one ERROR_VARIABLE err)
+if(err MATCHES "resume" OR NOT err MATCHES "replace its files")
+  message(FATAL_ERROR "the refusal of a DSMC directory offers the wrong remedy: '${err}'")
+endif()
 run_ok(${common} --tau-max 5 --force --out ${WORK}/one)
 file(GLOB left ${WORK}/one/snapshot_*.bin)
 if(NOT left STREQUAL "")

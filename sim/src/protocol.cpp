@@ -222,10 +222,15 @@ RunDirectory::RunDirectory(std::string dir, DirectoryUse use) : dir_(std::move(d
     if (run_file(e)) found.push_back(e.path());
   if (found.empty()) return;
   std::sort(found.begin(), found.end());
-  if (use == DirectoryUse::fresh)
-    throw InputError(fmt::format("output directory '{}' holds another run's files ({}{}): resume that run, replace "
-                                 "its files or choose another directory",
-                                 dir_, found.front().filename().string(), found.size() > 1 ? ", ..." : ""));
+  if (use == DirectoryUse::fresh) {
+    // Only a run that left a checkpoint can be resumed (DSMC runs leave none).
+    const bool resumable = std::any_of(found.begin(), found.end(),
+                                       [](const fs::path& f) { return f.filename() == "checkpoint.bin"; });
+    throw InputError(fmt::format("output directory '{}' holds another run's files ({}{}): {}replace its files or "
+                                 "choose another directory",
+                                 dir_, found.front().filename().string(), found.size() > 1 ? ", ..." : "",
+                                 resumable ? "resume that run, " : ""));
+  }
   for (const auto& f : found) {
     fs::remove_all(f, ec);
     if (ec) throw InputError(fmt::format("cannot remove '{}': {}", f.string(), ec.message()));
