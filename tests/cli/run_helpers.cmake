@@ -1,0 +1,16 @@
+# run_ok(ARGS...) and run_bad(WHAT ARGS...) for the scripted CLI tests (cmake -P): `roughcool ${command} ARGS...`
+# must exit 0, or exit 2 with exactly one line on stderr within 30 s. Set `command` before including this file.
+function(run_ok)
+  execute_process(COMMAND ${EXE} ${command} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "roughcool ${command} ${ARGN} failed (${rc}): ${err}")
+  endif()
+endfunction()
+function(run_bad what)
+  execute_process(COMMAND ${EXE} ${command} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 30)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" nl)
+  if(NOT rc EQUAL 2 OR NOT nl EQUAL -1 OR err STREQUAL "")
+    message(FATAL_ERROR "${what}: expected one line and exit 2, got ${rc}: '${err}'")
+  endif()
+endfunction()
