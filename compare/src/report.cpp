@@ -44,6 +44,16 @@ Report::Report(ReportConfig config) : c_(std::move(config)) {
   create_output_directory(c_.out_dir);
 }
 
+void Report::replace_earlier_report() const {
+  const fs::path dir(c_.out_dir);
+  for (const char* name : {"report.md", "comparison.csv", "spin_histogram.csv", "cooling.gp", "spin_histogram.gp",
+                           "cooling.png", "spin_histogram.png", "gnuplot.log", "sim", "dsmc"}) {
+    std::error_code ec;
+    fs::remove_all(dir / name, ec);
+    if (ec) throw InputError(fmt::format("cannot remove '{}': {}", (dir / name).string(), ec.message()));
+  }
+}
+
 void Report::theory() {
   // Eq. (23) assumes no floor; with beta_min the asymptotic state is Haff-like for both energies (Sec. 4).
   if (c_.material.beta_min == -1.0) asym_ = asymptotic_state(c_.material);

@@ -31,3 +31,10 @@ roughcool_cli_file_test(report_one_replica_csv_se_empty ${CMAKE_CURRENT_BINARY_D
 # Without DSMC (--dsmc-N 0) its columns are empty and its ratios "-", never a measured-looking 0.
 roughcool_cli_file_test(report_no_dsmc_csv_empty ${CMAKE_CURRENT_BINARY_DIR}/cli_report_no_dsmc/comparison.csv "\n0\\.5,([^,]+,){6},,,,\n"
                         report --N 400 --dsmc-N 0 --tau-max 0.5 --replicas 2 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_no_dsmc)
+# A report into the directory of an earlier one replaces all of it: no plot of the earlier report stays beside a
+# report made without plots (the test writes a stale plot first, through a first report).
+add_test(NAME cli_report_replaces_earlier
+  COMMAND bash -c "set -e; d=cli_report_replace; rm -rf $d; mkdir -p $d; echo stale > $d/cooling.png; echo keep > $d/notes.txt; \
+    $<TARGET_FILE:roughcool> report --N 400 --dsmc-N 0 --tau-max 0.5 --replicas 1 --no-plots -o $d >/dev/null; \
+    test ! -e $d/cooling.png && test -e $d/notes.txt && test -e $d/report.md"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -44,12 +44,16 @@ class Report {
   explicit Report(ReportConfig config);
 
   void run() {
+    replace_earlier_report();
     theory();
     simulate();
     diagnose();
     write();
   }
 
+  /// Removes the files an earlier report left in the output directory (report.md, its tables, scripts, plots,
+  /// gnuplot.log, sim/ and dsmc/), so that nothing of it stays beside the new one; other files are kept.
+  void replace_earlier_report() const;
   void theory();    ///< asymptotic state; the cooling curve is evaluated on the simulation's grid in simulate()
   void simulate();  ///< replicas of the event-driven simulation and of DSMC, then Eq. (18) at the same times
   void diagnose();  ///< spin and velocity diagnostics of the pooled final snapshots
