@@ -30,6 +30,7 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
   c.add_option("--replicas", a.replicas,
                "independent replicas (stream ids 0..M-1), at most " + std::to_string(sim::max_replicas) +
                    "; M > 1 writes means and standard errors")
+      ->transform(count_in_range("replicas", 1, sim::max_replicas))
       ->capture_default_str();
   c.add_option("--threads", a.threads, "threads for replicas (0 = all cores); results do not depend on it")
       ->capture_default_str();

@@ -8,3 +8,5 @@ roughcool_cli_test(sim_unknown_queue_lists_names 2 "--queue: queue = list is out
 # equilibration beyond 1e6 collisions per particle.
 roughcool_cli_test(sim_tau_max_unbounded 2 "tau-max = 1e\\+23 is out of range: allowed \\(0, 1e\\+18\\]" sim --N 100 --tau-max 1e23 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_unbounded)
 roughcool_cli_test(sim_equilibration_unbounded 2 "equilibration = 1000000000000 is out of range: allowed \\[0, 1e\\+06\\]" sim --N 100 --tau-max 1 --equilibration 1e12 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_unbounded)
+# A count written in scientific notation is read as a count and checked against its limit.
+roughcool_cli_test(sim_replicas_scientific_limit 2 "replicas = 1e8 is out of range: allowed an integer in \\[1, 10000\\]" sim --N 100 --tau-max 1 --replicas 1e8 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_replicas)
