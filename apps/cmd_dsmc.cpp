@@ -39,6 +39,7 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   o.p.cohesion.kappa = o.kappa;
   sim::validate_replicas(o.replicas, o.threads);
   sim::validate(o.p);
+  fit_default_tau_first(o, o.run);
   sim::validate(o.run);
   sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);

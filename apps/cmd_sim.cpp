@@ -97,6 +97,7 @@ SimResult run_sim(const SimArgs& args) {
   o.p.cohesion.kappa = o.kappa;
   sim::validate_replicas(o.replicas, o.threads);
   sim::validate(o.p);
+  fit_default_tau_first(o, o.run);
   sim::validate(o.run);
   sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
                                        : o.force    ? sim::DirectoryUse::replace

@@ -46,6 +46,10 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
                     "replace the files of another run in OUT (otherwise such a directory is refused)");
 }
 
+void fit_default_tau_first(const CommandArgs& given, sim::SeriesOptions& run) {
+  if (!given.was_given("--tau-first") && run.tau_max > 0.0 && run.tau_first > run.tau_max) run.tau_first = run.tau_max;
+}
+
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json) {
   for (const auto& row : t.rows)
     for (double x : row)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli_common.hpp"
+#include "command_registry.hpp"
 #include "output.hpp"
 #include "roughcool/sim/run.hpp"
 
@@ -28,6 +29,9 @@ struct SeriesArgs {
 /// Adds --tau-max, --seed, --replicas, --threads, --out (whose help lists `files`), --snapshot-tau,
 /// --points-per-decade, --tau-first, --force and --json; returns --force (sim's --resume excludes it).
 CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::string& files);
+
+/// A run shorter than the default first grid point starts its series at tau_max, unless --tau-first was given.
+void fit_default_tau_first(const CommandArgs& given, sim::SeriesOptions& run);
 
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);

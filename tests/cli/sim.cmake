@@ -10,3 +10,5 @@ roughcool_cli_test(sim_tau_max_unbounded 2 "tau-max = 1e\\+23 is out of range: a
 roughcool_cli_test(sim_equilibration_unbounded 2 "equilibration = 1000000000000 is out of range: allowed \\[0, 1e\\+06\\]" sim --N 100 --tau-max 1 --equilibration 1e12 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_unbounded)
 # A count written in scientific notation is read as a count and checked against its limit.
 roughcool_cli_test(sim_replicas_scientific_limit 2 "replicas = 1e8 is out of range: allowed an integer in \\[1, 10000\\]" sim --N 100 --tau-max 1 --replicas 1e8 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_replicas)
+# A run shorter than the default first grid point (0.01) is not refused for a --tau-first the user never gave.
+roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim --N 100 --tau-max 0.001 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_short)
