@@ -94,15 +94,19 @@ CLI::Validator seed_value(const std::string& name) {
 }
 
 void refuse_empty_values(CLI::App& app) {
-  const CLI::Validator not_empty(
-      [](std::string& text) -> std::string {
-        return text.empty() ? "an empty value is not allowed (it is not zero): give a value" : std::string();
-      },
-      "");
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
     refuse_empty_values(*sub);
-    for (CLI::Option* opt : sub->get_options())
-      if (opt->get_type_size_min() > 0) opt->transform(not_empty);  // a transform runs before the other checks
+    for (CLI::Option* opt : sub->get_options()) {
+      if (opt->get_type_size_min() == 0) continue;
+      // The option's own help states what it takes (and its range), so the refusal can say what to give.
+      const std::string wanted = opt->get_description().empty() ? "a value" : opt->get_description();
+      opt->transform(CLI::Validator(  // a transform runs before the other checks
+          [wanted](std::string& text) -> std::string {
+            return text.empty() ? "an empty value is not allowed (it is not zero); expected: " + wanted
+                                : std::string();
+          },
+          ""));
+    }
   }
 }
 

@@ -11,6 +11,6 @@ set_tests_properties("cli: ratio intermediate json" PROPERTIES
 add_test(NAME "cli: ratio mu inf" COMMAND roughcool ratio --eps 0.9 --mu inf --beta0 0.5 --json)
 set_tests_properties("cli: ratio mu inf" PROPERTIES PASS_REGULAR_EXPRESSION "\"phase\":\"rough\"")
 # An empty value was read as 0 (exit 0): it must be refused, naming the option.
-roughcool_cli_test(ratio_empty_eps_refused 2 "--eps: an empty value is not allowed" ratio --eps <empty>)
+roughcool_cli_test(ratio_empty_eps_refused 2 "--eps: an empty value is not allowed.* expected: .*in \\[0, 1\\]" ratio --eps <empty>)
 roughcool_cli_test(ratio_empty_mu_refused 2 "--mu: an empty value is not allowed" ratio --mu <empty>)
 roughcool_cli_test(ratio_empty_beta0_refused 2 "--beta0: an empty value is not allowed" ratio --beta0 <empty>)
