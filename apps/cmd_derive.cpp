@@ -28,7 +28,6 @@ struct DeriveResult {
 DeriveResult run_derive(const DeriveArgs& a) {
   const Material m = a.material.get();
   require_range("ratio", a.options.ratio, 0.0, 1e12, "[0, 1e12]");
-  if (a.options.samples < 1000) throw InvalidParameter("samples", "an integer >= 1000", double(a.options.samples));
   const auto steps = compare::derivation_walkthrough(m, a.options);
   Provenance meta = Provenance::for_command("derive");
   meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
@@ -70,7 +69,7 @@ void add_derive_options(CLI::App& c, DeriveArgs& a) {
   a.material.add_to(c);
   c.add_option("--ratio", a.options.ratio, "R/T of the state at which the rates are compared")->capture_default_str();
   c.add_option("--samples", a.options.samples, "Monte Carlo pairs")
-      ->transform(count_in_range("samples", 1, 1e10))
+      ->transform(count_in_range("samples", 1000, 1e10))
       ->capture_default_str();
   c.add_option("--seed", a.options.seed, "Monte Carlo seed")->check(seed_value("seed"))->capture_default_str();
   a.output.add_to(c);

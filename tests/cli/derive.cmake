@@ -14,3 +14,4 @@ roughcool_cli_test(derive_empty_beta0_refused 2 "--beta0: an empty value is not 
 # --json -o FILE printed the JSON and never wrote FILE.
 roughcool_cli_file_test(derive_json_out_writes_file ${CMAKE_CURRENT_BINARY_DIR}/cli_derive.json "^\\{\"meta\":.*\"steps\":"
                         derive --samples 100000 --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_derive.json)
+roughcool_cli_test(derive_samples_one_range 2 "samples = 10 is out of range: allowed an integer in \\[1000, 10000000000\\]" derive --samples 10)
