@@ -31,12 +31,37 @@ sim::Params simulation_params(const ReportConfig& c) {
   return p;
 }
 
+sim::RunOptions simulation_options(const ReportConfig& c) {
+  sim::RunOptions o;
+  o.tau_max = c.tau_max;
+  o.snapshot_tau = {c.tau_max};
+  o.dir = (fs::path(c.out_dir) / "sim").string();
+  o.checkpoints = false;
+  return o;
+}
+
+sim::DsmcParams dsmc_params(const ReportConfig& c) {
+  sim::DsmcParams dp;
+  dp.N = c.dsmc_N;
+  dp.material = c.material;
+  dp.seed = c.seed;
+  return dp;
+}
+
 }  // namespace
 
 Report::Report(ReportConfig config) : c_(std::move(config)) {
   validate(c_.material);
-  sim::validate(simulation_params(c_));  // before anything is written
+  // Everything is checked before anything is written (or an earlier report replaced).
+  sim::validate(simulation_params(c_));
+  sim::validate(simulation_options(c_));
   sim::validate_replicas(c_.replicas, c_.threads);
+  if (c_.dsmc_N > 0) try {
+      sim::validate(dsmc_params(c_));
+    } catch (const InvalidParameter& e) {
+      if (e.name() != "N") throw;
+      throw InvalidParameter("dsmc_N", e.allowed(), static_cast<double>(c_.dsmc_N));
+    }
   if (!(c_.tau_max > 0) || !std::isfinite(c_.tau_max)) throw InvalidParameter("tau_max", "(0, inf)", c_.tau_max);
   if (!(c_.histogram_bins >= 1 && c_.histogram_bins <= max_histogram_bins))
     throw InvalidParameter("histogram_bins", fmt::format("an integer in [1, {}]", max_histogram_bins), c_.histogram_bins);
@@ -61,11 +86,7 @@ void Report::theory() {
 
 void Report::simulate() {
   const sim::Params p = simulation_params(c_);
-  sim::RunOptions o;
-  o.tau_max = c_.tau_max;
-  o.snapshot_tau = {c_.tau_max};
-  o.dir = (fs::path(c_.out_dir) / "sim").string();
-  o.checkpoints = false;
+  const sim::RunOptions o = simulation_options(c_);
   create_output_directory(o.dir);
   const auto t0 = std::chrono::steady_clock::now();
   const auto results = sim::run_replicas(p, o, c_.replicas, c_.threads);
@@ -81,10 +102,7 @@ void Report::simulate() {
     rows_.push_back({means[i][0], means[i][1], means[i][2], means[i][3], means[i][4], th.points[i].T, th.points[i].R});
   if (c_.dsmc_N > 0) {
     // DSMC has no positions: its deviation from Eq. (18) is the Gaussian-closure error alone.
-    sim::DsmcParams dp;
-    dp.N = c_.dsmc_N;
-    dp.material = c_.material;
-    dp.seed = c_.seed;
+    const sim::DsmcParams dp = dsmc_params(c_);
     sim::RunOptions od = o;
     od.dir = (fs::path(c_.out_dir) / "dsmc").string();
     create_output_directory(od.dir);
@@ -148,8 +166,8 @@ Provenance Report::provenance() const {
   p.set("scene", c.scene).material(c.material).set("N", c.N).set("phi", c.phi).set("tc", c.tc)
       .set("tau_max", c.tau_max).set("replicas", c.replicas).set("seed", c.seed)
       .set("theory", "Eq. (18) closed form, gsl-rk8pd, rtol 1e-10")
-      .set("simulation", "event-driven (roughcool sim)")
-      .set("dsmc", c.dsmc_N > 0 ? fmt::format("homogeneous Boltzmann-Enskog (roughcool dsmc), {} particles x {} "
+      .set("simulation", "event-driven molecular dynamics, the paper's protocol (docs/sim.md)")
+      .set("dsmc", c.dsmc_N > 0 ? fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation, {} particles x {} "
                                               "replicas, seed {}", c.dsmc_N, c.replicas, c.seed)
                                 : std::string("none (dsmc_N = 0)"));
   return p;

@@ -38,3 +38,11 @@ add_test(NAME cli_report_replaces_earlier
     $<TARGET_FILE:roughcool> report --N 400 --dsmc-N 0 --tau-max 0.5 --replicas 1 --no-plots -o $d >/dev/null; \
     test ! -e $d/cooling.png && test -e $d/notes.txt && test -e $d/report.md"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# Refused input never costs an earlier report: every option is checked before its files are replaced.
+add_test(NAME cli_report_refused_keeps_earlier
+  COMMAND bash -c "set -e; d=cli_report_refused; rm -rf $d; mkdir -p $d; echo earlier > $d/report.md; \
+    ! $<TARGET_FILE:roughcool> report --N 100 --tau-max 1e30 -o $d 2>/dev/null; \
+    ! $<TARGET_FILE:roughcool> report --N 100 --tau-max 1 --dsmc-N 1000000000 -o $d 2>/dev/null; \
+    grep -q earlier $d/report.md && test ! -e $d/sim"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+roughcool_cli_test(report_dsmc_N_names_its_flag 2 "^roughcool: error: --dsmc-N: dsmc_N = " report --N 100 --tau-max 1 --dsmc-N 1000000000 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_dsmc_N)
