@@ -79,6 +79,24 @@ std::vector<std::vector<double>> replica_means(const std::vector<const std::vect
   return out;
 }
 
+double haff_collisions_per_particle(double eps, double tau_max) {
+  const double g = (1.0 - eps * eps) / 8.0;
+  return g * tau_max < 1e-8 ? 0.75 * tau_max : 0.75 * std::log1p(g * tau_max) / g;
+}
+
+void check_run_cost(std::size_t N, double eps, double tau_max, int replicas) {
+  const double particles = static_cast<double>(N) * replicas;
+  if (particles * haff_collisions_per_particle(eps, tau_max) <= max_run_collisions) return;
+  // The longest tau_max within the budget: invert (3/4) ln(1 + g tau)/g = budget per particle.
+  const double per_particle = max_run_collisions / particles, g = (1.0 - eps * eps) / 8.0;
+  const double longest = g * per_particle < 1e-8 ? per_particle / 0.75 : std::expm1(g * per_particle / 0.75) / g;
+  throw InvalidParameter("tau-max",
+                         fmt::format("(0, {:.3g}] for {} particles x {} replicas at eps = {} (about {:g} collisions "
+                                     "at most, from Haff's law)",
+                                     longest, N, replicas, eps, max_run_collisions),
+                         tau_max);
+}
+
 void validate_replicas(int replicas, int threads) {
   if (replicas < 1 || replicas > max_replicas)
     throw InvalidParameter("replicas", fmt::format("an integer in [1, {}]", max_replicas), replicas);

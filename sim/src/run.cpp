@@ -163,6 +163,7 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
   validate_replicas(replicas, threads);
   validate(params);
   validate(opts);
+  check_run_cost(params.N, params.material.eps, opts.tau_max, replicas);
   detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));
   std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
   std::mutex mtx;

@@ -12,3 +12,6 @@ roughcool_cli_test(sim_equilibration_unbounded 2 "equilibration = 1000000000000 
 roughcool_cli_test(sim_replicas_scientific_limit 2 "replicas = 1e8 is out of range: allowed an integer in \\[1, 10000\\]" sim --N 100 --tau-max 1 --replicas 1e8 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_replicas)
 # A run shorter than the default first grid point (0.01) is not refused for a --tau-first the user never gave.
 roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim --N 100 --tau-max 0.001 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_short)
+# A run whose work has no practical end is refused up front with the longest run within the budget: elastic spheres
+# do not cool, so the collisions grow in proportion to tau (1e18 ran for minutes).
+roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas at eps = 1" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)

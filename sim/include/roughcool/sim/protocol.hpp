@@ -140,6 +140,15 @@ std::vector<std::vector<double>> replica_means(const std::vector<Result>& result
   return replica_means(rows);
 }
 
+/// Most collisions one command may ask for, all replicas together: about four months at 1e6 collisions per second.
+inline constexpr double max_run_collisions = 1e13;
+/// Collisions per particle from tau = 0 to tau_max on Haff's law with restitution eps, (3/4) ln(1 + g tau) / g with
+/// g = (1 - eps^2)/8 ((3/4) tau for eps = 1): each particle collides (3/4) sqrt(T) times per unit tau. An estimate of
+/// a run's work: friction dissipates more, a large initial spin feeds T for a while.
+double haff_collisions_per_particle(double eps, double tau_max);
+/// InvalidParameter naming tau-max, with the longest run that stays within max_run_collisions, when N particles in
+/// each of `replicas` runs would make more collisions than that by the estimate above.
+void check_run_cost(std::size_t N, double eps, double tau_max, int replicas);
 /// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
 void validate_replicas(int replicas, int threads);
 
