@@ -88,7 +88,7 @@ void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
   c->add_option("--cohesion", o->kappa,
                 "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5); 0 = plain Coulomb friction")
       ->capture_default_str();
-  c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings")->capture_default_str();
+  c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings, in [0.01, 1e6]")->capture_default_str();
   add_series_options(*c, {o->run, o->p.seed, o->replicas, o->threads, o->force, o->json}, "series.csv, snapshots");
 }
 

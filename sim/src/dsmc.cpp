@@ -21,7 +21,8 @@ void validate(const DsmcParams& p) {
   if (!(p.cohesion.kappa >= 0.0 && std::isfinite(p.cohesion.kappa)))
     throw InvalidParameter("cohesion", "[0, inf)", p.cohesion.kappa);
   if (!(p.R0 >= 0.0 && p.R0 <= dsmc_max_R0)) throw InvalidParameter("R0", fmt::format("[0, {:g}]", dsmc_max_R0), p.R0);
-  if (!(p.epoch > 0.0 && p.epoch <= 1e6)) throw InvalidParameter("epoch", "(0, 1e6] collisions per particle", p.epoch);
+  // Each rescaling is O(N): below 0.01 collisions per particle it would cost more than the collisions themselves.
+  if (!(p.epoch >= 1e-2 && p.epoch <= 1e6)) throw InvalidParameter("epoch", "[0.01, 1e6] collisions per particle", p.epoch);
 }
 
 // Per particle the Enskog collision frequency is (3/4) sqrt(T) per unit tau. With the kernel C max(0, -u.n),

@@ -17,3 +17,4 @@ roughcool_cli_test(dsmc_empty_beta0_refused 2 "--beta0: an empty value is not al
 roughcool_cli_test(dsmc_output_directory_names_reason 2 "cannot create output directory '/proc/roughcool-cannot-write': [A-Z][a-z]" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)
 # The same work estimate holds for DSMC, for all replicas together.
 roughcool_cli_test(dsmc_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas" dsmc --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_cost)
+roughcool_cli_test(dsmc_epoch_tiny_refused 2 "epoch = 1e-300 is out of range: allowed \\[0\\.01, 1e6\\]" dsmc --N 100 --tau-max 1 --epoch 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_epoch)
