@@ -10,6 +10,7 @@
 #include "command_registry.hpp"
 #include "output.hpp"
 #include "roughcool/compare/report.hpp"
+#include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::app {
@@ -124,7 +125,8 @@ void add_report_options(CLI::App& cmd, ReportArgs& a) {
   c->add_option("--tc", args->config.tc, "t_c model duration in units of tau (0 = off)")->capture_default_str();
   c->add_option("--tau-max", args->config.tau_max, "end of the run and time of the diagnosed snapshot")
       ->capture_default_str();
-  c->add_option("--replicas", args->config.replicas, "independent simulations (stream ids 0..M-1)")
+  c->add_option("--replicas", args->config.replicas, "independent simulations (stream ids 0..M-1), at most " + std::to_string(sim::max_replicas))
+      ->transform(count_in_range("replicas", 1, sim::max_replicas))
       ->capture_default_str();
   c->add_option("--dsmc-N", args->config.dsmc_N, "particles per DSMC replica (homogeneous Boltzmann-Enskog); 0 = no DSMC")
       ->transform(count_in_range("dsmc-N", 0))
@@ -135,7 +137,7 @@ void add_report_options(CLI::App& cmd, ReportArgs& a) {
       ->capture_default_str();
   c->add_option("--bins", args->config.histogram_bins,
                 fmt::format("bins of the ln|omega| histogram, at most {}", compare::max_histogram_bins))
-      ->transform(count_in_range("bins", 1))
+      ->transform(count_in_range("bins", 1, compare::max_histogram_bins))
       ->capture_default_str();
   c->add_option("-o,--out", args->config.out_dir, "output directory (default report-SCENE)");
   c->add_flag("--json", args->json, "print one JSON object on stdout (parameters, version, key results) "

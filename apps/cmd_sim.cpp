@@ -222,7 +222,8 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
   c->add_flag("--check", o->run.check,
               "check invariants (no overlaps, momentum, energy bookkeeping) at every synchronisation point");
   c->add_option("--equilibration", o->p.equilibration,
-                "collisions per particle as elastic smooth spheres before the switch")
+                fmt::format("collisions per particle as elastic smooth spheres before the switch, in [0, {:g}]",
+                            sim::sim_max_equilibration))
       ->capture_default_str();
   c->add_option("--epoch", o->p.epoch,
                 "collisions per particle between synchronisation points (rescaling, checks, checkpoints)")

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::app {
@@ -23,7 +25,9 @@ Table series_table(const std::vector<sim::RunResult>& results, Provenance& meta)
 }
 
 CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::string& files) {
-  c.add_option("--tau-max", a.run.tau_max, "end of the run in tau = nu sqrt(T_tr(0)) t")->required();
+  c.add_option("--tau-max", a.run.tau_max, fmt::format("end of the run in tau = nu sqrt(T_tr(0)) t, in (0, {:g}], and within about {:g} collisions "
+                          "(all replicas; docs/sim.md)", sim::sim_max_tau, sim::max_run_collisions))
+      ->required();
   c.add_option("--seed", a.seed, "random seed (replica k uses stream id k)")
       ->check(seed_value("seed"))
       ->capture_default_str();

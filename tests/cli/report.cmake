@@ -8,7 +8,7 @@ roughcool_cli_test(report_json 0 "\"T_theory\":" report --N 400 --dsmc-N 400 --t
 roughcool_cli_test(report_dsmc_N_negative 2 "dsmc-N = -1 is out of range" report --dsmc-N -1)
 roughcool_cli_test(report_smooth_no_nan 0 "spin kurtosis undefined" report --mu 0 --N 400 --dsmc-N 400 --tau-max 0.5 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_smooth)
 # --bins 1e8 ran out of time filling empty bins: refused above the documented limit.
-roughcool_cli_test(report_bins_above_limit_refused 2 "--bins: histogram_bins = 100000000 is out of range: allowed an integer in \\[1, 10000\\]" report --bins 1e8 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bins)
+roughcool_cli_test(report_bins_above_limit_refused 2 "--bins: bins = 1e8 is out of range: allowed an integer in \\[1, 10000\\]" report --bins 1e8 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_bins)
 # --scene fig8 --eps 0.5 was titled "fig8": the title says what was changed.
 roughcool_cli_file_test(report_scene_override_in_title ${CMAKE_CURRENT_BINARY_DIR}/cli_report_override/report.md
                         "^# roughcool report: fig8 with eps = 0\\.5$"
