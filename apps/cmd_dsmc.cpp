@@ -50,7 +50,7 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   Provenance meta = Provenance::for_command("dsmc");
   meta.material(o.p.material)
       .set("model", sim::dsmc_model)
-      .set("method", "DSMC (homogeneous Boltzmann-Enskog)")
+      .set("method", sim::dsmc_method)
       .set("scheme", "Bird time counter; pair rate C max(0,-v12.n), C = 3 sqrt(pi)/(4(N-1)); strict majorant "
                      "w_max = 2 max|v_i|; Lambert-law normals; velocity rescaling every epoch")
       .set("N", o.p.N)

@@ -224,7 +224,7 @@ void check_tau_max(const SeriesOptions& opts) {
 // What made a snapshot, written into it.
 std::string provenance(const DsmcParams& p, const SeriesOptions& opts) {
   return snapshot_provenance("dsmc", dsmc_model,
-                             "DSMC, majorant rate with exact acceptance (docs/dsmc.md)", p.material, p.cohesion)
+                             dsmc_method, p.material, p.cohesion)
       .set("N", p.N)
       .set("R0", p.R0)
       .set("epoch_collisions_per_particle", p.epoch)

@@ -43,6 +43,9 @@ inline constexpr double dsmc_bytes_per_particle = 150;
 inline constexpr const char* dsmc_model =
     "Walton rough spheres with Coulomb friction, Eqs. (3)-(7); cohesion Eq. (31); spatially homogeneous "
     "Boltzmann-Enskog equation (molecular chaos)";
+/// The method, as every output records it.
+inline constexpr const char* dsmc_method =
+    "DSMC (homogeneous Boltzmann-Enskog), majorant rate with exact acceptance (docs/dsmc.md)";
 inline constexpr double dsmc_max_R0 = 1e6;
 
 /// Pair rate constant C of the kernel C max(0, -v12.n) (n uniform on the sphere), in units of tau:
