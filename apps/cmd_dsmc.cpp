@@ -34,38 +34,15 @@ struct DsmcResult {
 
 DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   DsmcArgs o = args;
-  o.p.N = o.N;
-  o.p.material = o.mat.get();
-  o.p.cohesion.kappa = o.kappa;
-  sim::validate_replicas(o.replicas, o.threads);
-  sim::validate(o.p);
-  fit_default_tau_first(o, o.run);
-  sim::validate(o.run);
+  complete_and_validate(o);
   sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
   out_dir.keep();
 
-  Provenance meta = Provenance::for_command("dsmc");
-  meta.material(o.p.material)
-      .set("model", sim::dsmc_model)
-      .set("method", sim::dsmc_method)
-      .set("scheme", "Bird time counter; pair rate C max(0,-v12.n), C = 3 sqrt(pi)/(4(N-1)); strict majorant "
-                     "w_max = 2 max|v_i|; Lambert-law normals; velocity rescaling every epoch")
-      .set("N", o.p.N)
-      .set("R0", o.p.R0)
-      .set("cohesion_kappa", o.p.cohesion.kappa)
-      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
-      .set("epoch_collisions_per_particle", o.p.epoch)
-      .set("tau_max", o.run.tau_max)
-      .set("points_per_decade", o.run.points_per_decade)
-      .set("tau_first", o.run.tau_first)
-      .set("seed", o.p.seed)
-      .set("replicas", o.replicas)
-      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n0 g(a): (3/4) sqrt(T) collisions "
-                             "per particle per unit tau; T_tr(0) = 1 is the Maxwellian start")
-      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
+  Provenance meta = sim::dsmc_provenance(o.p, o.run);
+  meta.set("replicas", o.replicas);
   std::uint64_t coll = 0;
   for (const auto& r : results) coll += r.collisions;
   meta.set("collisions", coll);

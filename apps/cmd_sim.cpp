@@ -92,42 +92,14 @@ struct SimResult {
 
 SimResult run_sim(const SimArgs& args) {
   SimArgs o = args;
-  o.p.N = o.N;
-  o.p.material = o.mat.get();
-  o.p.cohesion.kappa = o.kappa;
-  sim::validate_replicas(o.replicas, o.threads);
-  sim::validate(o.p);
-  fit_default_tau_first(o, o.run);
-  sim::validate(o.run);
+  complete_and_validate(o);
   sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
                                        : o.force    ? sim::DirectoryUse::replace
                                                     : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
-  Provenance meta = Provenance::for_command("sim");
-  meta.material(o.p.material)
-      .set("model", sim::event_driven_model)
-      .set("method", fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
-                                 "velocity rescaling; paper protocol Sec. 3.2",
-                                 enum_name(o.p.queue)))
-      .set("N", o.p.N)
-      .set("phi", o.p.phi)
-      .set("cohesion_kappa", o.p.cohesion.kappa)
-      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
-      .set("tc", o.p.tc)
-      .set("tc_fallback", "eps = 1, beta = -1 (elastic smooth)")
-      .set("equilibration_collisions_per_particle", o.p.equilibration)
-      .set("epoch_collisions_per_particle", o.p.epoch)
-      .set("collapse_ratio", o.p.collapse_ratio)
-      .set("queue", std::string(enum_name(o.p.queue)))
-      .set("tau_max", o.run.tau_max)
-      .set("points_per_decade", o.run.points_per_decade)
-      .set("tau_first", o.run.tau_first)
-      .set("seed", o.p.seed)
-      .set("replicas", o.replicas)
-      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n g(a), g(a) = (1-phi/2)/(1-phi)^3; "
-                             "T_tr(0) measured at the switch after equilibration")
-      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
+  Provenance meta = sim::run_provenance(o.p, o.run);
+  meta.set("replicas", o.replicas);
   // At every checkpoint the rows so far are written too, so that a killed run leaves its series up to the last
   // checkpoint on disk (the finished run replaces the file).
   o.run.on_checkpoint = [&meta, &o](const sim::Params& p, const std::vector<sim::Row>& rows) {

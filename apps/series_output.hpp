@@ -33,6 +33,19 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
 /// A run shorter than the default first grid point starts its series at tau_max, unless --tau-first was given.
 void fit_default_tau_first(const CommandArgs& given, sim::SeriesOptions& run);
 
+/// Completes the engine's parameters of a sim or dsmc command from its options (N, material, cohesion, a default
+/// first grid point that fits the run) and validates them, the replicas and the run options, once.
+template <class EngineArgs>
+void complete_and_validate(EngineArgs& o) {
+  o.p.N = o.N;
+  o.p.material = o.mat.get();
+  o.p.cohesion.kappa = o.kappa;
+  sim::validate_replicas(o.replicas, o.threads);
+  validate(o.p);  // unqualified: found by argument-dependent lookup for either engine's parameters
+  fit_default_tau_first(o, o.run);
+  validate(o.run);
+}
+
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);
 

@@ -58,8 +58,8 @@ function(roughcool_cli_file_test name file pattern)
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
-# One file per command (sim and dsmc also have the scripted tests cli_sim.cmake and cli_dsmc.cmake).
-foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits)
+# One file per command (and output.cmake: where any command's output goes).
+foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits output)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cli/${command}.cmake)
 endforeach()
 
@@ -69,14 +69,5 @@ roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::s
 roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
 roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
 roughcool_add_test(test_protocol SOURCES test_protocol.cpp LIBS roughcool::sim)
-add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)
-set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
 roughcool_add_test(test_dsmc SOURCES test_dsmc.cpp LIBS roughcool::sim)
-add_test(NAME cli_output COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_output
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_output.cmake)
-set_tests_properties(cli_output PROPERTIES TIMEOUT 60)
 
-add_test(NAME cli_dsmc COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc
-         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsmc.cmake)
-set_tests_properties(cli_dsmc PROPERTIES TIMEOUT 120)

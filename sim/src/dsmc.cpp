@@ -221,27 +221,32 @@ void check_tau_max(const SeriesOptions& opts) {
     throw InvalidParameter("tau-max", fmt::format("(0, {:g}] for DSMC", dsmc_max_tau), opts.tau_max);
 }
 
-// What made a snapshot, written into it.
-std::string provenance(const DsmcParams& p, const SeriesOptions& opts) {
-  return snapshot_provenance("dsmc", dsmc_model,
-                             dsmc_method, p.material, p.cohesion)
+}  // namespace
+
+Provenance dsmc_provenance(const DsmcParams& p, const SeriesOptions& opts) {
+  return snapshot_provenance("dsmc", dsmc_model, dsmc_method, p.material, p.cohesion)
+      .set("scheme", "Bird time counter; pair rate C max(0,-v12.n), C = 3 sqrt(pi)/(4(N-1)); strict majorant "
+                     "w_max = 2 max|v_i|; Lambert-law normals; velocity rescaling every epoch")
+      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
       .set("N", p.N)
       .set("R0", p.R0)
       .set("epoch_collisions_per_particle", p.epoch)
       .set("tau_max", opts.tau_max)
+      .set("points_per_decade", opts.points_per_decade)
+      .set("tau_first", opts.tau_first)
       .set("seed", p.seed)
       .set("stream", p.stream)
-      .lines();
+      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n0 g(a): (3/4) sqrt(T) collisions "
+                             "per particle per unit tau; T_tr(0) = 1 is the Maxwellian start")
+      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
 }
-
-}  // namespace
 
 RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts) {
   validate(p);
   validate(opts);
   check_tau_max(opts);
   Dsmc d(p);
-  return run_protocol(d, opts, provenance(p, opts), 0, {}, [](const Dsmc&) {});
+  return run_protocol(d, opts, dsmc_provenance(p, opts).lines(), 0, {}, [](const Dsmc&) {});
 }
 
 std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas, int threads) {

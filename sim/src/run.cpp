@@ -25,24 +25,33 @@ void validate(const RunOptions& o) {
   if (!(o.checkpoint_seconds >= 0.0)) throw InvalidParameter("checkpoint-every", "[0, inf) seconds", o.checkpoint_seconds);
 }
 
-namespace {
-
-// What made a snapshot, written into it (the time series carries the same in its metadata).
-std::string provenance(const Params& p, const RunOptions& o) {
+Provenance run_provenance(const Params& p, const RunOptions& o) {
   return snapshot_provenance("sim", event_driven_model,
-                             fmt::format("event-driven MD, {} queue; paper protocol Sec. 3.2", enum_name(p.queue)),
+                             fmt::format("event-driven MD: cell lists with crossing events, {} queue, lazy updates, "
+                                         "velocity rescaling; paper protocol Sec. 3.2",
+                                         enum_name(p.queue)),
                              p.material, p.cohesion)
+      .set("cohesion_units", "sqrt(T_tr(0))^(6/5)")
       .set("N", p.N)
       .set("phi", p.phi)
       .set("tc", p.tc)
+      .set("tc_fallback", "eps = 1, beta = -1 (elastic smooth)")
       .set("equilibration_collisions_per_particle", p.equilibration)
       .set("epoch_collisions_per_particle", p.epoch)
       .set("collapse_ratio", p.collapse_ratio)
+      .set("queue", std::string(enum_name(p.queue)))
       .set("tau_max", o.tau_max)
+      .set("points_per_decade", o.points_per_decade)
+      .set("tau_first", o.tau_first)
       .set("seed", p.seed)
       .set("stream", p.stream)
-      .lines();
+      .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n g(a), g(a) = (1-phi/2)/(1-phi)^3; "
+                             "T_tr(0) measured at the switch after equilibration")
+      .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
 }
+
+namespace {
+
 
 constexpr std::string_view ckpt_magic = "RCSIMCKP";
 constexpr std::uint32_t ckpt_version = 3;  // 2: each sphere's last partner; 3: the writer's tau_max
@@ -147,7 +156,7 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
     if (opts.check) check_or_throw(s);
   };
   static_cast<RunResult&>(res) =
-      run_protocol(sim, opts, provenance(params, opts), first_stop, std::move(rows), on_sync, progress,
+      run_protocol(sim, opts, run_provenance(params, opts).lines(), first_stop, std::move(rows), on_sync, progress,
                    opts.checkpoints && !ckpt.empty() ? &plan : nullptr);
   res.tc_elastic = sim.tc_elastic_collisions();
   if (res.stopped_by == RunResult::StoppedBy::collapse) {

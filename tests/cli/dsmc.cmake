@@ -1,4 +1,7 @@
-# CLI tests of `roughcool dsmc`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# CLI tests of `roughcool dsmc`.
+# Included from tests/CMakeLists.txt this file registers the tests (roughcool_cli_test is defined there); run as
+# `cmake -DEXE=... -DWORK=... -P` it is the scripted test below, which runs several commands in sequence.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
 # roughcool dsmc: bad input is one line and exit code 2.
 roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_tau_max_0 2 "tau-max = 0 is out of range" dsmc --tau-max 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
@@ -18,3 +21,67 @@ roughcool_cli_test(dsmc_output_directory_names_reason 2 "cannot create output di
 # The same work estimate holds for DSMC, for all replicas together.
 roughcool_cli_test(dsmc_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas" dsmc --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_cost)
 roughcool_cli_test(dsmc_epoch_tiny_refused 2 "epoch = 1e-300 is out of range: allowed \\[0\\.01, 1e6\\]" dsmc --N 100 --tau-max 1 --epoch 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_epoch)
+add_test(NAME cli_dsmc COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc
+         -P ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(cli_dsmc PROPERTIES TIMEOUT 120)
+return()
+endif()
+
+# CLI tests of `roughcool dsmc`: series.csv with metadata, replicas independent of threads, snapshots.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common --N 2000 --eps 0.9 --mu 0.5 --beta0 0.5 --seed 4)
+set(command dsmc)
+include(${CMAKE_CURRENT_LIST_DIR}/run_helpers.cmake)
+
+run_ok(${common} --tau-max 20 --snapshot-tau 1,20 --out ${WORK}/one)
+file(STRINGS ${WORK}/one/series.csv header REGEX "^tau,")
+file(STRINGS ${WORK}/one/series.csv method REGEX "^# method: DSMC \\(homogeneous Boltzmann-Enskog\\)")
+file(STRINGS ${WORK}/one/series.csv seed REGEX "^# seed: 4$")
+if(NOT header STREQUAL "tau,T,R,collisions_per_particle" OR method STREQUAL "" OR seed STREQUAL "")
+  message(FATAL_ERROR "series.csv lacks its header or metadata: '${header}' '${method}' '${seed}'")
+endif()
+file(GLOB snaps ${WORK}/one/snapshot_*.bin)
+list(LENGTH snaps nsnaps)
+# Format 2: a 96-byte header, the provenance text padded to 8 bytes, then 48 bytes per particle.
+file(SIZE ${WORK}/one/snapshot_001_tau_20.bin size)
+math(EXPR provenance "${size} - 96 - 48 * 2000")
+math(EXPR misaligned "${provenance} % 8")
+file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_program REGEX "^command: dsmc$")
+file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_seed REGEX "^seed: 4$")
+file(STRINGS ${WORK}/one/snapshot_001_tau_20.bin prov_eps REGEX "^eps: 0.9$")
+if(NOT nsnaps EQUAL 2 OR provenance LESS 64 OR NOT misaligned EQUAL 0 OR prov_program STREQUAL ""
+   OR prov_seed STREQUAL "" OR prov_eps STREQUAL "")
+  message(FATAL_ERROR "expected 2 snapshots with provenance, got ${nsnaps} (${size} bytes: '${prov_program}')")
+endif()
+
+run_ok(${common} --tau-max 10 --replicas 3 --threads 1 --out ${WORK}/rep1)
+run_ok(${common} --tau-max 10 --replicas 3 --threads 2 --out ${WORK}/rep2)
+file(SHA256 ${WORK}/rep1/series.csv r1)
+file(SHA256 ${WORK}/rep2/series.csv r2)
+file(STRINGS ${WORK}/rep1/series.csv header REGEX "^tau,")
+if(NOT r1 STREQUAL r2 OR NOT header STREQUAL "tau,T,T_se,R,R_se,collisions_per_particle,collisions_per_particle_se")
+  message(FATAL_ERROR "replica means depend on the thread count or lack standard errors")
+endif()
+
+# Refused up front (these used to run for ever): N beyond the machine's memory, R0 above its limit, replicas
+# above theirs; and a first grid point after the end, which used to be accepted.
+run_bad("N beyond memory" --N 1e9 --tau-max 1 --out ${WORK}/bad)
+run_bad("R0 above the limit" --R0 1e300 --tau-max 1 --out ${WORK}/bad)
+run_bad("replicas above the limit" --N 200 --replicas 100000000 --tau-max 1 --out ${WORK}/bad)
+run_bad("tau-first after tau-max" --tau-first 100 --tau-max 1 --out ${WORK}/bad)
+if(EXISTS ${WORK}/bad)
+  message(FATAL_ERROR "a refused run left its output directory behind")
+endif()
+# A new run into the directory of another run is refused; --force replaces its files.
+run_bad("directory of another run" ${common} --tau-max 5 --out ${WORK}/one)
+# DSMC leaves no checkpoint: the refusal must not offer to resume the run.
+execute_process(COMMAND ${EXE} dsmc ${common} --tau-max 5 --out ${WORK}/one ERROR_VARIABLE err)
+if(err MATCHES "resume" OR NOT err MATCHES "replace its files")
+  message(FATAL_ERROR "the refusal of a DSMC directory offers the wrong remedy: '${err}'")
+endif()
+run_ok(${common} --tau-max 5 --force --out ${WORK}/one)
+file(GLOB left ${WORK}/one/snapshot_*.bin)
+if(NOT left STREQUAL "")
+  message(FATAL_ERROR "--force left the other run's snapshots: ${left}")
+endif()

@@ -1,4 +1,7 @@
-# CLI tests of `roughcool sim`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# CLI tests of `roughcool sim`.
+# Included from tests/CMakeLists.txt this file registers the tests (roughcool_cli_test is defined there); run as
+# `cmake -DEXE=... -DWORK=... -P` it is the scripted test below, which runs several commands in sequence.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
 roughcool_cli_test(sim_json 0 "\"final\":\\[" sim --N 200 --tau-max 0.5 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_json)
 roughcool_cli_test(sim_seed_negative 2 "seed = -1 is out of range" sim --seed -1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_bad_seed)
 roughcool_cli_test(sim_N_scientific 0 "\"N\":100," sim --N 1e2 --tau-max 0.1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_N_1e2)
@@ -15,3 +18,203 @@ roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim
 # A run whose work has no practical end is refused up front with the longest run within the budget: elastic spheres
 # do not cool, so the collisions grow in proportion to tau (1e18 ran for minutes).
 roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas at eps = 1" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)
+add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
+         -P ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
+return()
+endif()
+
+# CLI tests of `roughcool sim`: restart identity byte for byte, replicas, bad input exits 2 without losing files,
+# a collapsing run exits 1 but keeps the rows measured before the collapse.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(common --N 500 --eps 0.8 --mu 0.5 --beta0 0.5 --equilibration 30 --epoch 5 --seed 3 --checkpoint-every 0)
+
+set(command sim)
+include(${CMAKE_CURRENT_LIST_DIR}/run_helpers.cmake)
+
+# Straight run to tau_b = 150 versus a run to tau_a = 30 resumed to tau_b.
+run_ok(${common} --tau-max 150 --out ${WORK}/straight)
+run_ok(${common} --tau-max 30 --out ${WORK}/resumed)
+run_ok(${common} --tau-max 150 --out ${WORK}/resumed --resume)
+file(SHA256 ${WORK}/straight/timeseries.csv h1)
+file(SHA256 ${WORK}/resumed/timeseries.csv h2)
+if(NOT h1 STREQUAL h2)
+  message(FATAL_ERROR "resumed time series differs from the uninterrupted one")
+endif()
+
+# With the default checkpoint interval (60 s) a short run still leaves the checkpoint of its last
+# synchronisation point, so it can be extended: the extension equals the straight run.
+set(common_default_ckpt --N 500 --eps 0.8 --mu 0.5 --beta0 0.5 --equilibration 30 --epoch 5 --seed 3)
+run_ok(${common_default_ckpt} --tau-max 30 --out ${WORK}/extended)
+run_ok(${common_default_ckpt} --tau-max 150 --out ${WORK}/extended --resume)
+file(SHA256 ${WORK}/extended/timeseries.csv h3)
+if(NOT h1 STREQUAL h3)
+  message(FATAL_ERROR "a short run extended with --resume differs from the straight run")
+endif()
+
+# A killed run leaves its rows up to the last checkpoint in timeseries.csv, marked as still running; resumed,
+# it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed after 1.5 s.)
+set(slow --N 1000 --eps 0.999 --mu 0 --tau-max 1e6 --seed 2 --checkpoint-every 0 --out ${WORK}/killed)
+execute_process(COMMAND timeout -s KILL 1.5 ${EXE} sim ${slow} RESULT_VARIABLE rc)
+file(STRINGS ${WORK}/killed/timeseries.csv partial REGEX "^# stopped_by: still running")
+file(STRINGS ${WORK}/killed/timeseries.csv prows REGEX "^[0-9]")
+list(LENGTH prows np)
+if(rc EQUAL 0 OR partial STREQUAL "" OR np LESS 2)
+  message(FATAL_ERROR "a killed run (exit ${rc}) left no partial series (${np} rows, '${partial}')")
+endif()
+run_ok(${slow} --resume)
+file(STRINGS ${WORK}/killed/timeseries.csv done REGEX "^# stopped_by: tau_max$")
+file(STRINGS ${WORK}/killed/timeseries.csv frows REGEX "^[0-9]")
+list(LENGTH frows nf)
+if(done STREQUAL "" OR NOT nf GREATER np)
+  message(FATAL_ERROR "the resumed run did not complete the series (${nf} rows after ${np})")
+endif()
+
+# Replicas: mean file with standard errors, identical whatever the thread count.
+run_ok(${common} --tau-max 10 --replicas 3 --threads 1 --out ${WORK}/rep1)
+run_ok(${common} --tau-max 10 --replicas 3 --threads 2 --out ${WORK}/rep2)
+file(SHA256 ${WORK}/rep1/timeseries.csv r1)
+file(SHA256 ${WORK}/rep2/timeseries.csv r2)
+file(STRINGS ${WORK}/rep1/timeseries.csv header REGEX "^tau,")
+if(NOT r1 STREQUAL r2 OR NOT header STREQUAL "tau,T,T_se,R,R_se,collisions_per_particle,collisions_per_particle_se")
+  message(FATAL_ERROR "replica means depend on the thread count or lack standard errors")
+endif()
+# Each replica file counts its own collisions; the means file counts all of them (their sum).
+function(collisions_of file out)
+  file(STRINGS ${file} line REGEX "^# collisions: ")
+  string(REGEX REPLACE "^# collisions: " "" n "${line}")
+  set(${out} ${n} PARENT_SCOPE)
+endfunction()
+collisions_of(${WORK}/rep1/timeseries.csv all)
+set(sum 0)
+foreach(k 000 001 002)
+  collisions_of(${WORK}/rep1/replica_${k}/timeseries.csv n${k})
+  math(EXPR sum "${sum} + ${n${k}}")
+endforeach()
+if(NOT sum EQUAL all OR NOT n000 LESS all OR NOT n001 LESS all OR NOT n002 LESS all)
+  message(FATAL_ERROR "collisions: replicas ${n000} ${n001} ${n002} (sum ${sum}) against ${all} in the means file")
+endif()
+
+# Bad input: one line, exit 2.
+run_bad("N < 2" --N 1 --tau-max 1 --out ${WORK}/bad)
+run_bad("phi <= 0" --phi 0 --tau-max 1 --out ${WORK}/bad)
+run_bad("phi below min_phi" --phi 1e-6 --tau-max 1 --out ${WORK}/bad)
+run_bad("too dense" --phi 0.55 --tau-max 1 --out ${WORK}/bad)
+run_bad("tau_max <= 0" --tau-max 0 --out ${WORK}/bad)
+run_bad("tc < 0" --tc -1 --tau-max 1 --out ${WORK}/bad)
+run_bad("replicas < 1" --replicas 0 --tau-max 1 --out ${WORK}/bad)
+run_bad("unwritable directory" --tau-max 1 --out /proc/roughcool-cannot-write)
+run_bad("missing checkpoint" ${common} --tau-max 1 --out ${WORK}/empty --resume)
+# A corrupt checkpoint is refused and the files already written stay as they were.
+file(SHA256 ${WORK}/resumed/timeseries.csv before)
+execute_process(COMMAND sh -c "printf 'Z' | dd of='${WORK}/resumed/checkpoint.bin' bs=1 seek=200 conv=notrunc 2>/dev/null")
+run_bad("corrupt checkpoint" ${common} --tau-max 200 --out ${WORK}/resumed --resume)
+file(SHA256 ${WORK}/resumed/timeseries.csv after)
+if(NOT before STREQUAL after)
+  message(FATAL_ERROR "a failed resume changed the existing time series")
+endif()
+
+# docs/sim.md, "The t_c model and inelastic collapse": eps = 0.05 collapses without t_c, runs with it.
+# A failing command must exit 1 with exactly one line on stderr, matching `pattern`.
+function(expect_one_line_failure pattern)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err)
+  string(STRIP "${err}" err)
+  string(FIND "${err}" "\n" nl)
+  if(NOT rc EQUAL 1 OR NOT nl EQUAL -1 OR NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "expected exit 1 with one line matching '${pattern}', got ${rc}: ${err}")
+  endif()
+endfunction()
+expect_one_line_failure("^roughcool: error: inelastic collapse.*tau = 0.24128"
+                        ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0)
+# The collapsed run still writes its time series: every grid row before tau = 0.2413 (the last is 0.1995), none
+# after, and the metadata say why and where it stopped.
+file(STRINGS ${WORK}/c0/timeseries.csv rows REGEX "^[0-9]")
+file(STRINGS ${WORK}/c0/timeseries.csv last REGEX "^0.1995")
+file(STRINGS ${WORK}/c0/timeseries.csv later REGEX "^0.25")
+file(STRINGS ${WORK}/c0/timeseries.csv why REGEX "^# stopped_by: inelastic collapse$")
+file(STRINGS ${WORK}/c0/timeseries.csv where REGEX "^# stopped_at_tau: 0.24128")
+file(STRINGS ${WORK}/c0/timeseries.csv msg REGEX "^# stop_message: inelastic collapse: the collision rate diverged")
+list(LENGTH rows nrows)
+if(NOT nrows EQUAL 15 OR last STREQUAL "" OR NOT later STREQUAL "" OR why STREQUAL "" OR where STREQUAL ""
+   OR msg STREQUAL "")
+  message(FATAL_ERROR "the collapsed run's time series lacks its rows or its stop metadata (${nrows} rows)")
+endif()
+# Replicas: N = 500, eps = 0.1, mu = 0 collapses in stream 0 at tau = 1.92 (the library test's case); with
+# tau_max = 5 the other two reach the end. Exit 1; every replica file is written; the means end where replica 0 did.
+expect_one_line_failure("1 of 3 replicas collapsed; replica 0: inelastic collapse"
+                        ${EXE} sim --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2)
+file(STRINGS ${WORK}/c2/timeseries.csv means REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/replica_000/timeseries.csv r0 REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/replica_001/timeseries.csv r1 REGEX "^[0-9]")
+file(STRINGS ${WORK}/c2/timeseries.csv which REGEX "^# collapsed_replicas: \\[0\\]$")
+file(STRINGS ${WORK}/c2/replica_001/timeseries.csv end1 REGEX "^# stopped_by: tau_max$")
+list(LENGTH means nm)
+list(LENGTH r0 n0)
+list(LENGTH r1 n1)
+if(NOT nm EQUAL n0 OR NOT n0 LESS n1 OR nm LESS 10 OR which STREQUAL "" OR end1 STREQUAL "")
+  message(FATAL_ERROR "collapsed replicas: means ${nm} rows, replica 0 ${n0}, replica 1 ${n1}; '${which}' '${end1}'")
+endif()
+run_ok(--eps 0.05 --mu 0.5 --beta0 0.5 --tc 1e-3 --tau-max 1e4 --out ${WORK}/c1)
+file(STRINGS ${WORK}/c1/timeseries.csv last REGEX "^10000,")
+file(STRINGS ${WORK}/c1/timeseries.csv tce REGEX "^# tc_elastic_collisions: [1-9]")
+if(last STREQUAL "" OR tce STREQUAL "")
+  message(FATAL_ERROR "the t_c run of docs/sim.md did not reach tau = 1e4 with t_c-elastic collisions")
+endif()
+
+# Limits checked before any work: N beyond the machine's memory used to end in bad_alloc, 1e8 replicas ran
+# for ever. Neither leaves a directory behind.
+run_bad("N beyond memory" --N 1e9 --tau-max 1 --out ${WORK}/huge_N)
+run_bad("replicas beyond the limit" --N 500 --replicas 100000000 --tau-max 1 --out ${WORK}/huge_replicas)
+run_bad("tau-first beyond tau-max" --tau-first 100 --tau-max 1 --out ${WORK}/bad)
+if(EXISTS ${WORK}/huge_N OR EXISTS ${WORK}/huge_replicas)
+  message(FATAL_ERROR "a refused run left its output directory behind")
+endif()
+
+# Output directories (docs/sim.md, "Output directories"). A new run into the directory of another run is refused
+# (it used to mix its files with the other run's), and with --force replaces them.
+run_ok(${common} --tau-max 5 --snapshot-tau 2,5 --out ${WORK}/taken)
+run_bad("directory of another run" ${common} --tau-max 3 --out ${WORK}/taken)
+file(GLOB kept ${WORK}/taken/snapshot_*.bin)
+list(LENGTH kept nkept)
+run_ok(${common} --tau-max 3 --force --out ${WORK}/taken)
+file(GLOB left ${WORK}/taken/snapshot_*.bin)
+if(NOT nkept EQUAL 2 OR NOT left STREQUAL "")
+  message(FATAL_ERROR "refusal kept ${nkept} of 2 snapshots; --force left '${left}' of the other run")
+endif()
+run_bad("--force with --resume" ${common} --tau-max 3 --force --resume --out ${WORK}/taken)
+# Resuming with a tau-max below that of the run that wrote the checkpoint used to drop the later rows silently:
+# with 12 collisions per particle per epoch the run to 150 checkpoints at tau ~ 35 (22 collisions per particle at
+# tau = 150), so a resume to 100 was accepted and rewrote the series without the rows after 100.
+set(sparse --N 500 --eps 0.8 --mu 0.5 --beta0 0.5 --equilibration 30 --epoch 12 --seed 3 --checkpoint-every 0)
+run_ok(${sparse} --tau-max 150 --out ${WORK}/sparse)
+file(SHA256 ${WORK}/sparse/timeseries.csv before)
+run_bad("resume to a shorter tau-max" ${sparse} --tau-max 100 --out ${WORK}/sparse --resume)
+file(SHA256 ${WORK}/sparse/timeseries.csv after)
+if(NOT before STREQUAL after)
+  message(FATAL_ERROR "a refused resume changed the finished run's time series")
+endif()
+# A run shorter than its first synchronisation point (5 collisions per particle) used to leave no checkpoint.
+run_ok(${common} --tau-max 0.01 --out ${WORK}/short)
+if(NOT EXISTS ${WORK}/short/checkpoint.bin)
+  message(FATAL_ERROR "a run shorter than its first synchronisation point wrote no checkpoint")
+endif()
+run_ok(${common} --tau-max 150 --out ${WORK}/short --resume)
+file(SHA256 ${WORK}/short/timeseries.csv h4)
+if(NOT h1 STREQUAL h4)
+  message(FATAL_ERROR "a run extended from its start's checkpoint differs from the straight run")
+endif()
+# A failed run used to leave an empty directory.
+run_bad("resume without a checkpoint" ${common} --tau-max 1 --out ${WORK}/never --resume)
+if(EXISTS ${WORK}/never)
+  message(FATAL_ERROR "a failed run left an empty output directory")
+endif()
+# A checkpoint path that is a directory: a new run is refused (another run's name), resuming is refused with one
+# line, and --force replaces it.
+file(MAKE_DIRECTORY ${WORK}/ckdir/checkpoint.bin)
+run_bad("checkpoint.bin is a directory" ${common} --tau-max 1 --out ${WORK}/ckdir)
+run_bad("resume from a directory" ${common} --tau-max 1 --out ${WORK}/ckdir --resume)
+run_ok(${common} --tau-max 1 --force --out ${WORK}/ckdir)
+if(IS_DIRECTORY ${WORK}/ckdir/checkpoint.bin OR NOT EXISTS ${WORK}/ckdir/checkpoint.bin)
+  message(FATAL_ERROR "--force did not replace the directory named checkpoint.bin by a checkpoint")
+endif()

@@ -120,6 +120,10 @@ class Dsmc {
 /// only like ln tau; by 1e18 every state has long reached its asymptotic law.
 inline constexpr double dsmc_max_tau = 1e18;
 
+/// What makes a DSMC run: model, method and every parameter of `p` and `opts` (one list for the series metadata
+/// and each snapshot; a caller adds what it alone knows, such as the number of replicas).
+Provenance dsmc_provenance(const DsmcParams& p, const SeriesOptions& opts);
+
 /// One replica to opts.tau_max on the time grid of tau_grid(opts), with snapshots (sim/snapshot.hpp format) in
 /// opts.dir. Runs are short: there are no checkpoints.
 RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts);

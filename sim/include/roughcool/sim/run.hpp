@@ -30,6 +30,10 @@ inline constexpr double sim_max_tau = 1e18;
 /// Throws InvalidParameter for bad options.
 void validate(const RunOptions& o);
 
+/// What makes an event-driven run: model, method and every parameter of `p` and `o` (one list for the series
+/// metadata and each snapshot; a caller adds what it alone knows, such as the number of replicas).
+Provenance run_provenance(const Params& p, const RunOptions& o);
+
 /// What one event-driven replica measured.
 struct SimRunResult : RunResult {
   std::uint64_t tc_elastic = 0;           ///< collisions made elastic by the t_c model

@@ -1,7 +1,16 @@
+# CLI tests of where the output of any command goes.
+# Included from tests/CMakeLists.txt this file registers the tests (roughcool_cli_test is defined there); run as
+# `cmake -DEXE=... -DWORK=... -P` it is the scripted test below, which runs several commands in sequence.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+add_test(NAME cli_output COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_output
+         -P ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(cli_output PROPERTIES TIMEOUT 60)
+return()
+endif()
+
 # CLI tests of where output goes: -o through a symbolic link replaces the link's target and keeps the link; -o
 # into a device node writes into it (a rename would replace the node: as root, -o /dev/null destroyed it);
 # a failed write to standard output exits 2.
-# Run as: cmake -DEXE=... -DWORK=... -P cli_output.cmake
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
