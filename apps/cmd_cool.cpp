@@ -36,7 +36,15 @@ CoolResult run_cool(const CoolArgs& a) {
   const std::vector<double> taus = a.tau.empty() ? a.grid.grid() : a.tau;
 
   const auto t0 = std::chrono::steady_clock::now();
-  const CoolingResult r = cool(m, a.T0, a.R0, taus, o);
+  const CoolingResult r = [&] {
+    try {
+      return cool(m, a.T0, a.R0, taus, o);
+    } catch (const InvalidParameter& e) {
+      // Times beyond what a double can hold: on the log-spaced grid it is its last time that must come down.
+      if (e.name() == "tau" && a.tau.empty()) throw InvalidParameter("tau-max", e.allowed(), a.grid.tau_max);
+      throw;
+    }
+  }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   CoolResult result{{{{"tau", "T", "R", "R_over_T"}, {}}, Provenance::for_command("cool")}, m, r, seconds};

@@ -330,6 +330,25 @@ TEST_CASE("cooling: results a double cannot hold are refused naming the time, no
   CHECK_THROWS_WITH(cool(m, 1e-300, 0.0, early, {}), Catch::Contains("R(tau = 0.001)"));
   CHECK_THROWS_WITH(cool({0.9, 1e-200, 0.5, -1, 0.4}, 1.0, 0.0, early, {}), Catch::Contains("R(tau"));
   CHECK_THROWS_AS(cool({0.9, 0.5, 0.5, -1, 1e-200}, 1.0, 0.0, early, {}), InvalidParameter);
+  // The error names the input to change: the time, or at the start the extreme input.
+  const auto refused = [](const Material& mat, double T0, const std::vector<double>& taus, CoolingOptions o = {}) {
+    try {
+      (void)cool(mat, T0, 0.0, taus, o);
+    } catch (const InvalidParameter& e) {
+      return e.name();
+    }
+    return std::string("nothing refused");
+  };
+  CHECK(refused(m, 1.0, late) == "tau");
+  CHECK(refused(m, 1e-300, early) == "T0");
+  CHECK(refused({0.9, 1e-200, 0.5, -1, 0.4}, 1.0, early) == "mu");
+  CHECK(refused({0.9, 0.5, 0.5, -1, 1e-200}, 1.0, early) == "q");
+  // The smooth model's limit is Haff's law solved for T = e^-708: tau = (e^354 - 1)/c, c = (1 - eps^2)/8.
+  CoolingOptions smooth;
+  smooth.model = CoolingModel::smooth;
+  const double tau_limit = std::expm1(354.0) / ((1.0 - 0.81) / 8.0);
+  CHECK(refused(m, 1.0, {1.0, 0.99 * tau_limit}, smooth) == "nothing refused");
+  CHECK(refused(m, 1.0, {1.0, 1.01 * tau_limit}, smooth) == "tau");
   // Where the result is representable, tiny scales work: T0 = 1e-300 with R0 > 0 (hard spheres have no energy
   // scale, so T/T0 and R/T0 at tau must equal those at T0 = 1 and sqrt(T0) tau).
   const std::vector<double> t1{1e140, 1e150};

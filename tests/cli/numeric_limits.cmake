@@ -15,11 +15,14 @@ roughcool_cli_test(cool_conservative_tau_1e10 0 "\n10000000000,0\\.4999999999[0-
                    cool --eps 1 --mu inf --beta0 1 --tau-max 1e10 --points 5)
 
 # Results a double cannot hold, and inputs beyond the supported range, are refused by name.
-roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: T\\(tau = .*\\) = exp\\(-[0-9.]+\\) is out of range: allowed \\[1e-307, 1e307\\]"
+roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\[0, about 9\\.0[0-9]e\\+154\\]: beyond, T\\(tau\\) leaves \\[1e-307, 1e307\\]"
                    cool --tau-max 1e300)
-roughcool_cli_test(cool_T0_1e-300_underflows_R 2 "R\\(tau = 0\\.001\\) = exp\\(-[0-9.]+\\) is out of range" cool --T0 1e-300)
-roughcool_cli_test(cool_mu_1e-200_underflows_R 2 "R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\) is out of range" cool --mu 1e-200)
-roughcool_cli_test(cool_q_1e-200_underflows_R 2 "R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\) is out of range" cool --q 1e-200)
+roughcool_cli_test(cool_tau_max_below_limit 0 "\n5e\\+154,[0-9.]+e-30[0-9],[0-9.]+e-30[0-9]" cool --tau-max 5e154 --points 3 --mu inf)
+roughcool_cli_test(cool_smooth_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\[0, about 2\\.3[0-9]e\\+155\\]"
+                   cool --model smooth --tau-max 1e300)
+roughcool_cli_test(cool_T0_1e-300_underflows_R 2 "--T0: T0 = 1e-300 is out of range: allowed values for which R stays within \\[1e-307, 1e307\\].*R\\(tau = 0\\.001\\) = exp\\(-[0-9.]+\\)" cool --T0 1e-300)
+roughcool_cli_test(cool_mu_1e-200_underflows_R 2 "--mu: mu = 1e-200 is out of range: allowed values for which R stays.*R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\)" cool --mu 1e-200)
+roughcool_cli_test(cool_q_1e-200_underflows_R 2 "--q: q = 1e-200 is out of range: allowed values for which R stays.*R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\)" cool --q 1e-200)
 roughcool_cli_test(cool_R0_1e50_range 2 "R0 = 1e\\+50 is out of range: allowed \\[0, 1e30 T0\\]" cool --R0 1e50)
 roughcool_cli_test(cool_R0_1e30 0 "\n1000000,2\\.6837281385" cool --R0 1e30 --points 5)
 roughcool_cli_test(cool_points_1e8_range 2 "points = 100000000 is out of range: allowed an integer in \\[2, 1000000\\]"

@@ -120,20 +120,63 @@ void check_inputs(const Material& m, double T0, double R0, std::span<const doubl
 }
 
 // T and R are computed as logarithms; a value a double cannot hold (T ~ 1e-600 at tau = 1e300 on Haff's law, or R
-// below 1e-308 because T0 or mu is tiny) is refused rather than written as 0 or inf, naming the time.
-void require_representable(const char* name, double tau, double log_value) {
-  constexpr double lo = -708.0, hi = 709.0;  // e^lo and e^hi: normal doubles with margin
-  if (!(log_value >= lo && log_value <= hi))
-    throw InvalidParameter(fmt::format("{}(tau = {})", name, tau),
-                           "[1e-307, 1e307]: times and initial temperatures whose result a double can hold",
-                           std::isfinite(log_value) ? fmt::format("exp({:.6g})", log_value)
-                           : log_value < 0 ? std::string("0 (below 1e-307)") : std::string("inf"));
+// below 1e-308 because T0 or mu is tiny) is refused rather than written as 0 or inf, naming the input to change.
+constexpr double log_min = -708.0, log_max = 709.0;  // e^log_min and e^log_max: normal doubles with margin
+
+bool representable(double log_value) { return log_value >= log_min && log_value <= log_max; }
+
+std::string exp_text(double log_value) {
+  return std::isfinite(log_value) ? fmt::format("exp({:.6g})", log_value)
+         : log_value < 0          ? std::string("0 (below 1e-307)")
+                                  : std::string("inf");
+}
+
+// Out of range at the Taylor start: the inputs make it so. The extreme one is named (with R0 = 0, R is made at a
+// rate that vanishes with mu and q; T and R scale with T0).
+[[noreturn]] void refuse_start(const Material& m, double T0, const char* quantity, double tau, double log_value) {
+  struct Input {
+    const char* name;
+    double value;
+  };
+  const Input culprit = T0 < 1e-100 || T0 > 1e100 ? Input{"T0", T0}
+                        : m.mu < 1e-100           ? Input{"mu", m.mu}
+                        : m.q < 1e-100            ? Input{"q", m.q}
+                                                  : Input{"T0", T0};
+  throw InvalidParameter(culprit.name,
+                         fmt::format("values for which {} stays within [1e-307, 1e307], which a double can hold "
+                                     "(here {}(tau = {}) = {})",
+                                     quantity, quantity, tau, exp_text(log_value)),
+                         culprit.value);
+}
+
+// Out of range at a later output time: the times are refused beyond the last one allowed. For T it is estimated
+// from the value reached on Haff's law (T ~ tau^-2 in every phase: ln T falls by 2 per e-fold of tau); for R, whose
+// decay law depends on the phase, it is the last output time that could be held, tau_held.
+[[noreturn]] void refuse_time(const char* quantity, double tau, double log_value, double tau_held) {
+  const bool haff = quantity == std::string_view("T") && std::isfinite(log_value) && log_value < log_min;
+  const std::string limit = haff ? fmt::format("about {:.3g}", std::max(tau_held, tau * std::exp(0.5 * (log_value - log_min))))
+                                 : fmt::format("{:.6g}", tau_held);
+  throw InvalidParameter("tau",
+                         fmt::format("[0, {}]: beyond, {}(tau) leaves [1e-307, 1e307], which a double can hold "
+                                     "({}(tau = {:.6g}) = {})",
+                                     limit, quantity, quantity, tau, exp_text(log_value)),
+                         tau);
+}
+
+// A point of the models whose T is Haff's law, refused where T or R (given as ln R, or R = 0) leaves the doubles.
+void push_haff_point(CoolingResult& r, const Material& m, double T0, double tau, double log_R) {
+  const double log_T = std::log(T0) - 2.0 * std::log1p((1.0 - m.eps * m.eps) * std::sqrt(T0) * tau / 8.0);
+  const double tau_held = r.points.empty() ? 0.0 : r.points.back().tau;
+  if (!representable(log_T)) refuse_time("T", tau, log_T, tau_held);
+  const bool rotation = log_R > -std::numeric_limits<double>::infinity();
+  if (rotation && !representable(log_R)) refuse_time("R", tau, log_R, tau_held);
+  r.points.push_back({tau, haff_temperature(m.eps, T0, tau), rotation ? std::exp(log_R) : 0.0});
 }
 
 CoolingResult cool_smooth(const Material& m, double T0, double R0, std::span<const double> tau_out) {
   CoolingResult r;
   r.model = CoolingModel::smooth;
-  for (double tau : tau_out) r.points.push_back({tau, haff_temperature(m.eps, T0, tau), R0});
+  for (double tau : tau_out) push_haff_point(r, m, T0, tau, std::log(R0));
   return r;
 }
 
@@ -142,7 +185,7 @@ CoolingResult cool_small_mu(const Material& m, double T0, double R0, std::span<c
   CoolingResult r;
   r.model = CoolingModel::small_mu;
   if (R0 == 0.0) {  // Eq. (21) is linear in R: R = 0 stays 0
-    for (double tau : tau_out) r.points.push_back({tau, haff_temperature(m.eps, T0, tau), 0.0});
+    for (double tau : tau_out) push_haff_point(r, m, T0, tau, std::log(0.0));
     return r;
   }
   // Y = ln R in s = ln(1 + sqrt(T0) tau); T from Eq. (20) exactly.
@@ -161,8 +204,7 @@ CoolingResult cool_small_mu(const Material& m, double T0, double R0, std::span<c
   const std::array<double, 1> y0{std::log(R0)};
   std::size_t i = 0;
   r.stats = integrate(p, 0.0, y0, s_out, ode_options(o), [&](double, std::span<const double> y) {
-    const double tau = tau_out[i++];
-    r.points.push_back({tau, haff_temperature(eps, T0, tau), std::exp(y[0])});
+    push_haff_point(r, m, T0, tau_out[i++], y[0]);
   });
   return r;
 }
@@ -285,8 +327,12 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
     Y = std::log(k0 + k1 * tau + 0.5 * k2 * tau * tau);
   };
   auto emit = [&](double tau, double X, double Y) {
-    require_representable("T", tau, X);
-    if (!no_rotation) require_representable("R", tau, X + Y);
+    const auto refuse = [&](const char* quantity, double log_value) {
+      if (tau <= tau_s) refuse_start(m, T0, quantity, tau, log_value);
+      refuse_time(quantity, tau, log_value, r.points.empty() ? 0.0 : r.points.back().tau);
+    };
+    if (!representable(X)) refuse("T", X);
+    if (!no_rotation && !representable(X + Y)) refuse("R", X + Y);
     r.points.push_back({tau, std::exp(X), no_rotation ? 0.0 : std::exp(X + Y)});
   };
 
@@ -332,7 +378,8 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
   }
   double X0, Y0;
   start(tau_s, X0, Y0);
-  if (!no_rotation) require_representable("R", tau_s, X0 + Y0);
+  if (!representable(X0)) refuse_start(m, T0, "T", tau_s, X0);
+  if (!no_rotation && !representable(X0 + Y0)) refuse_start(m, T0, "R", tau_s, X0 + Y0);
   const std::array<double, 2> y0{X0, Y0};
   std::size_t j = 0;  // grid index of the next observation
   std::size_t i = first;
