@@ -110,6 +110,29 @@ void refuse_empty_values(CLI::App& app) {
   }
 }
 
+void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2) return;
+  const CLI::App* command = nullptr;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    if (sub->get_name() == argv[1]) command = sub;
+  if (command == nullptr) return;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--", 0) != 0) continue;
+    const std::size_t eq = arg.find('=');
+    const std::string flag = arg.substr(0, eq);
+    const CLI::Option* opt = command->get_option_no_throw(flag);
+    if (opt == nullptr || opt->get_delimiter() == '\0') continue;
+    const char d = opt->get_delimiter();
+    const std::string value = eq != std::string::npos ? arg.substr(eq + 1) : (i + 1 < argc ? argv[i + 1] : "");
+    if (value.empty()) continue;  // an empty value is refused by the option itself
+    const bool empty_item = value.front() == d || value.back() == d || value.find(std::string(2, d)) != std::string::npos;
+    if (empty_item)
+      throw InputError(fmt::format("{}: an empty item in the list '{}' is not allowed (it is not zero); expected: {}",
+                                   flag, value, opt->get_description()));
+  }
+}
+
 namespace {
 
 // The flag that sets the library parameter `name` in `command`, or "" where it has none.

@@ -81,6 +81,10 @@ CLI::Option* add_enum_option(CLI::App& cmd, const std::string& flag, E& value, c
 /// Every option that takes a value refuses an empty one ("--eps ''" would otherwise read as 0, "-o ''" as stdout).
 /// Call once after all subcommands are set up.
 void refuse_empty_values(CLI::App& app);
+
+/// Refuses an empty item in a comma-separated list ("0.1,,0.2" or a trailing comma), which the parser would drop
+/// silently; throws InputError naming the option. Runs on the raw arguments, before parsing.
+void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* argv);
 /// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
 /// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
 std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);

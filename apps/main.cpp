@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   const CLI::App* command = nullptr;
   try {
     app::require_known_command(app, argc, argv);
+    app::refuse_empty_list_items(app, argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

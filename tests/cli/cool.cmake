@@ -31,3 +31,5 @@ roughcool_cli_test(cool_grid_value_shortest 0 "^0\\.005,[0-9]" cool --tau 0.005,
 roughcool_cli_test(cool_unwritable_output_names_reason 2 "cannot write output file '/nonexistent-dir/x.csv': No such file or directory" cool --points 3 -o /nonexistent-dir/x.csv)
 # rtol was [1e-15, 0.5] here and (0, 1) in the library: the library's range is the one.
 roughcool_cli_test(cool_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\(0, 1\\)" cool --rtol 1)
+# An empty item in --tau (also in the --tau=LIST form) was dropped silently.
+roughcool_cli_test(cool_tau_empty_list_item_refused 2 "--tau: an empty item in the list '1,,2' is not allowed" cool --tau=1,,2)

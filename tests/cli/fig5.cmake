@@ -8,3 +8,5 @@ roughcool_cli_test(fig5_points_huge 2 "points = 1e8 is out of range" fig5 --poin
 roughcool_cli_test(fig5_empty_mu_refused 2 "--mu: an empty value is not allowed" fig5 --mu <empty>)
 # The column headers rounded mu to 6 digits (two mu could share a header): mu as given.
 roughcool_cli_test(fig5_header_mu_not_rounded 0 "^x,g\\(mu=0\\.1234567891\\),g\\(mu=0\\.1234567892\\)$" fig5 --mu 0.1234567891,0.1234567892 --points 2)
+# An empty item in a list was dropped silently ("0.1,,0.2" ran as 0.1,0.2).
+roughcool_cli_test(fig5_empty_list_item_refused 2 "--mu: an empty item in the list '0\\.1,,0\\.2' is not allowed" fig5 --mu 0.1,,0.2)
