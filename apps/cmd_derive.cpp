@@ -16,25 +16,51 @@ struct DeriveArgs : CommandArgs {
   MaterialOptions material;
   OutputOptions output;
   compare::DerivationOptions options;
+  int step = 0;  ///< 0: all steps; K: step K alone, with its formulas
 };
 
 struct DeriveResult {
   Material material;
   std::vector<compare::DerivationStep> steps;
   Provenance meta;
-  int failed = 0;  ///< steps outside their tolerance
+  int failed = 0;  ///< steps whose routes disagree beyond the tolerance
 };
 
 DeriveResult run_derive(const DeriveArgs& a) {
   const Material m = a.material.get();
   require_range("ratio", a.options.ratio, 0.0, 1e12, "[0, 1e12]");
-  const auto steps = compare::derivation_walkthrough(m, a.options);
+  const auto steps = a.step == 0 ? compare::derivation_walkthrough(m, a.options)
+                                 : std::vector{compare::derivation_step(m, a.step, a.options)};
   Provenance meta = Provenance::for_command("derive");
   meta.material(m).set("ratio", a.options.ratio).set("samples", a.options.samples).set("seed", a.options.seed);
+  if (a.step != 0) meta.set("step", a.step);
   int failed = 0;
-  for (const auto& s : steps) failed += s.passed ? 0 : 1;
+  for (const auto& s : steps) failed += s.status == compare::StepStatus::disagrees ? 1 : 0;
   return {m, steps, meta, failed};
 }
+
+// One unit per column: relative errors in one, Monte Carlo standard errors in another, each with its tolerance.
+// A Markdown cell: "|" inside it (as in |g_n|) would end the cell.
+std::string cell(std::string text) {
+  for (std::size_t i = 0; (i = text.find('|', i)) != std::string::npos; i += 2) text.insert(i, "\\");
+  return text;
+}
+
+std::string table_row(const compare::DerivationStep& s) {
+  const bool na = s.status == compare::StepStatus::not_applicable;
+  const bool sigma = s.unit == compare::Discrepancy::sigma;
+  const auto value = [&](double v) { return na ? std::string("-") : fmt::format("{:.10g}", v); };
+  const std::string d = na ? "-" : fmt::format("{:.1e}", s.discrepancy), t = na ? "-" : fmt::format("{:g}", s.tolerance);
+  const char* status = na ? "n/a" : s.status == compare::StepStatus::agrees ? "yes" : "**NO**";
+  return fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", s.number, s.equations,
+                     cell(s.claim), na ? "-" : cell(s.route_a), na ? "-" : cell(s.route_b), value(s.value_a),
+                     value(s.value_b), sigma ? "-" : d, sigma ? "-" : t, sigma ? d : "-", sigma ? t : "-", status,
+                     cell(s.why));
+}
+
+const char* const table_header =
+    "| # | eq. | claim | route A | route B | A | B | rel. error | rel. tol. | MC σ | σ tol. | ok | why |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
 
 void write_derive(const DeriveResult& r, const DeriveArgs& a) {
   const auto& [m, steps, meta, failed] = r;
@@ -42,20 +68,31 @@ void write_derive(const DeriveResult& r, const DeriveArgs& a) {
   if (a.output.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     for (const auto& s : steps)
-      j.push_back({{"equations", s.equations}, {"claim", s.claim}, {"route_a", s.route_a}, {"route_b", s.route_b},
-                   {"value_a", json_number(s.value_a)}, {"value_b", json_number(s.value_b)},
-                   {"discrepancy", json_number(s.discrepancy)}, {"tolerance", s.tolerance}, {"why", s.why},
-                   {"passed", s.passed}});
+      j.push_back({{"step", s.number}, {"equations", s.equations}, {"claim", s.claim}, {"formulas", s.formulas},
+                   {"route_a", s.route_a}, {"route_b", s.route_b}, {"value_a", json_number(s.value_a)},
+                   {"value_b", json_number(s.value_b)},
+                   {"unit", s.unit == compare::Discrepancy::sigma ? "standard errors" : "relative"},
+                   {"discrepancy", json_number(s.discrepancy)}, {"tolerance", s.tolerance},
+                   {"status", compare::to_string(s.status)}, {"why", s.why}, {"passed", s.passed}});
     text = json_text(meta, {{"steps", j}, {"failed", failed}});
   } else {
-    text = fmt::format("# The HCS derivation, checked step by step (eps = {}, mu = {}, beta0 = {}, q = {})\n\n",
-                       m.eps, m.mu, m.beta0, m.q);
-    text += "| eq. | claim | route A | route B | A | B | discrepancy | tolerance | ok |\n|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& s : steps)
-      text += fmt::format("| {} | {} | {} | {} | {:.10g} | {:.10g} | {:.2e} | {:.1e} ({}) | {} |\n", s.equations,
-                          s.claim, s.route_a, s.route_b, s.value_a, s.value_b, s.discrepancy, s.tolerance, s.why,
-                          s.passed ? "yes" : "**NO**");
-    text += fmt::format("\n{} of {} steps agree within their tolerance.\n", steps.size() - failed, steps.size());
+    int applicable = 0;
+    for (const auto& s : steps) applicable += s.status == compare::StepStatus::not_applicable ? 0 : 1;
+    if (a.step != 0) {
+      const auto& s = steps.front();
+      text = fmt::format("## Step {}: {} - {}\n\n(eps = {}, mu = {}, beta0 = {}, q = {})\n\n", s.number, s.equations,
+                         s.claim, m.eps, m.mu, m.beta0, m.q);
+      std::string formulas = "    " + s.formulas;
+      for (std::size_t i = 0; (i = formulas.find('\n', i)) != std::string::npos; i += 5) formulas.replace(i, 1, "\n    ");
+      text += formulas + "\n\n";
+    } else {
+      text = fmt::format("# The HCS derivation, checked step by step (eps = {}, mu = {}, beta0 = {}, q = {})\n\n",
+                         m.eps, m.mu, m.beta0, m.q);
+    }
+    text += table_header;
+    for (const auto& s : steps) text += table_row(s);
+    text += fmt::format("\n{} of {} applicable steps agree within their tolerance ({} not applicable here).\n",
+                        applicable - failed, applicable, steps.size() - applicable);
     // What made it (the JSON form carries the same as "meta").
     text += "\n<!-- provenance\n";
     text += meta.lines();
@@ -67,11 +104,17 @@ void write_derive(const DeriveResult& r, const DeriveArgs& a) {
 
 void add_derive_options(CLI::App& c, DeriveArgs& a) {
   a.material.add_to(c);
-  c.add_option("--ratio", a.options.ratio, "R/T of the state at which the rates are compared")->capture_default_str();
+  c.add_option("--ratio", a.options.ratio, "R/T of the state at which the rates are compared, [0, 1e12]")
+      ->capture_default_str();
   c.add_option("--samples", a.options.samples, "Monte Carlo pairs")
       ->transform(count_in_range("samples", 1000, 1e10))
       ->capture_default_str();
   c.add_option("--seed", a.options.seed, "Monte Carlo seed")->check(seed_value("seed"))->capture_default_str();
+  c.add_option("--step", a.step,
+               fmt::format("print step K alone (1 ... {}), with its formulas; 0 = all steps",
+                           compare::derivation_step_count()))
+      ->transform(count_in_range("step", 0, compare::derivation_step_count()))
+      ->capture_default_str();
   a.output.add_to(c);
 }
 
@@ -79,7 +122,8 @@ const RegisterCommand reg = command<DeriveArgs, DeriveResult>(
     "derive",
     "Walk through the derivation of the HCS equations (collision rule -> Gaussian average -> Eq. 18 -> small-mu "
     "expansion -> asymptotic ratio -> mu2, mu1), checking every step numerically by two independent routes. "
-    "Prints a Markdown table (or --json); exits 1 if any step fails.",
+    "A step that cannot be posed at the given material says why (n/a). Prints a Markdown table (or --json); "
+    "exits 1 if the two routes of any step disagree. docs/derivation.md explains every step.",
     add_derive_options, run_derive, write_derive);
 
 }  // namespace

@@ -15,3 +15,19 @@ roughcool_cli_test(derive_empty_beta0_refused 2 "--beta0: an empty value is not 
 roughcool_cli_file_test(derive_json_out_writes_file ${CMAKE_CURRENT_BINARY_DIR}/cli_derive.json "^\\{\"meta\":.*\"steps\":"
                         derive --samples 100000 --json -o ${CMAKE_CURRENT_BINARY_DIR}/cli_derive.json)
 roughcool_cli_test(derive_samples_one_range 2 "samples = 10 is out of range: allowed an integer in \\[1000, 10000000000\\]" derive --samples 10)
+# Allowed parameters where steps used to fail falsely (a check probing where it cannot be posed): every step agrees
+# or says why it does not apply, and exit 0. The conservative limit took 15 s and failed with max_steps.
+roughcool_cli_test(derive_mu_1e-8_no_false_failure 0 "applicable steps agree" derive --mu 1e-8)
+roughcool_cli_test(derive_q_1e-6_no_false_failure 0 "applicable steps agree" derive --q 1e-6)
+roughcool_cli_test(derive_conservative_limit_fast 0 "applicable steps agree" derive --eps 1 --beta0 1 --mu inf)
+roughcool_cli_test(derive_eps1_beta0_1 0 "applicable steps agree" derive --eps 1 --beta0 1)
+roughcool_cli_test(derive_not_applicable_says_why 0 "\\| 4 \\| .* \\| n/a \\| mu = inf: every contact sticks" derive --mu inf)
+# --step K prints one step with its formulas, for a lecture.
+roughcool_cli_test(derive_step_formulas 0 "arctan\\(sqrt\\(1\\+alpha\\) cot g0\\)/\\(sqrt\\(1\\+alpha\\) cos g0\\)" derive --step 10)
+roughcool_cli_test(derive_step_out_of_range 2 "step = 27 is out of range: allowed an integer in \\[0, 26\\]" derive --step 27)
+roughcool_cli_test(derive_step_negative 2 "step = -1 is out of range" derive --step -1)
+# docs/derivation.md: every `roughcool` command in it is run and every line shown below it must be in its output
+# (the rows of `derive`, the numbers of the errata). Fails when the page no longer matches the program.
+add_test(NAME cli_derivation_doc_current
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh $<TARGET_FILE:roughcool> ${PROJECT_SOURCE_DIR}/docs/derivation.md)
+set_tests_properties(cli_derivation_doc_current PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ commands print")
