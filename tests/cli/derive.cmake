@@ -31,3 +31,7 @@ roughcool_cli_test(derive_step_negative 2 "step = -1 is out of range" derive --s
 add_test(NAME cli_derivation_doc_current
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh $<TARGET_FILE:roughcool> ${PROJECT_SOURCE_DIR}/docs/derivation.md)
 set_tests_properties(cli_derivation_doc_current PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ commands print")
+# ... and regenerating its rows changes nothing (the rows are generated, not typed).
+add_test(NAME cli_derivation_doc_rows_generated
+  COMMAND bash -c "bash '${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh' '$<TARGET_FILE:roughcool>' '${PROJECT_SOURCE_DIR}/docs/derivation.md' --update | diff '${PROJECT_SOURCE_DIR}/docs/derivation.md' - && echo rows-current")
+set_tests_properties(cli_derivation_doc_rows_generated PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "rows-current")

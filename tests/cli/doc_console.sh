@@ -3,22 +3,21 @@
 # Runs every command of the ```console blocks of DOC.md: a line "$ roughcool ARGS..." is run (ARGS split on blank
 # space), it must exit 0, and each following line of the block up to the next "$ " line must be a line of what it
 # printed, exactly. So every number shown in the page is what the program prints now. Scratch files: none.
-# --update writes the page to stdout with the table rows ("| ...") under each `roughcool derive` command replaced
+# --update writes the page to stdout with the table rows ("| ...") under each `roughcool derive --step K` replaced
 # by what the command prints now (other output lines are kept as they are, to be edited by hand).
 set -u
 exe=$1 doc=$2 update=${3:-}
 if [ "$update" = --update ]; then
-  derive_cmd=0
+  rows=""  # the rows of the last `derive --step` command, written at the end of its output lines
   while IFS= read -r line || [ -n "$line" ]; do
-    if [[ $line == '$ roughcool derive'* ]]; then
+    if [[ $line == '$ '* || $line == '```' ]] && [ -n "$rows" ]; then printf '%s\n' "$rows"; rows=""; fi
+    if [[ $line == '$ roughcool derive'*'--step '* ]]; then
       printf '%s\n' "$line"
       read -r -a words <<<"${line#\$ roughcool }"
-      "$exe" "${words[@]}" | grep '^| [0-9]'
-      derive_cmd=1
+      rows=$("$exe" "${words[@]}" | grep '^| [0-9]')
       continue
     fi
-    if [ $derive_cmd -eq 1 ] && [[ $line == '| '* ]]; then continue; fi
-    derive_cmd=0
+    if [ -n "$rows" ] && [[ $line == '| '* ]]; then continue; fi
     printf '%s\n' "$line"
   done <"$doc"
   exit 0
