@@ -45,7 +45,7 @@ TEST_CASE("derivation: a wrong collision rule would be caught") {
 
 // ---- Every step well posed at every allowed material ---------------------------------------------------------------
 
-#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -95,9 +95,11 @@ TEST_CASE("derivation: no step disagrees at 200 allowed materials with the extre
     compare::DerivationOptions o;
     o.ratio = ratio;
     INFO("eps " << m.eps << " mu " << m.mu << " beta0 " << m.beta0 << " q " << m.q << " R/T " << ratio);
-    const auto t0 = std::chrono::steady_clock::now();
+    // Processor time of this (single-threaded) process: the work of one walk through, not the load of a shared
+    // machine running the suite in parallel.
+    const std::clock_t t0 = std::clock();
     const auto steps = compare::derivation_walkthrough(m, o);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = double(std::clock() - t0) / CLOCKS_PER_SEC;
     slowest = std::max(slowest, seconds);
     CHECK(seconds <= 2.0);
     CHECK(int(steps.size()) == compare::derivation_step_count());
@@ -115,7 +117,7 @@ TEST_CASE("derivation: no step disagrees at 200 allowed materials with the extre
       }
     }
   }
-  WARN("slowest walk through " << slowest << " s; " << agreeing << " checks agree, " << not_applicable
+  WARN("slowest walk through " << slowest << " s (processor time); " << agreeing << " checks agree, " << not_applicable
                                << " not applicable");
   // Most checks apply: a walk through that declined everything would pass this test trivially.
   CHECK(agreeing > 4 * not_applicable);

@@ -35,3 +35,5 @@ set_tests_properties(cli_derivation_doc_current PROPERTIES TIMEOUT 300 PASS_REGU
 add_test(NAME cli_derivation_doc_rows_generated
   COMMAND bash -c "bash '${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh' '$<TARGET_FILE:roughcool>' '${PROJECT_SOURCE_DIR}/docs/derivation.md' --update | diff '${PROJECT_SOURCE_DIR}/docs/derivation.md' - && echo rows-current")
 set_tests_properties(cli_derivation_doc_rows_generated PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "rows-current")
+roughcool_cli_test(derive_step_json 0 "\"step\":18,\"equations\":\"\\(25\\)\".*\"formulas\":.*\"unit\":\"relative\".*\"status\":\"agrees\"" derive --step 18 --json)
+roughcool_cli_test(derive_mc_sigma_column 0 "^\\| 5 \\| .* \\| - \\| - \\| [0-9.e+-]+ \\| 5 \\| yes \\|" derive --step 5)
