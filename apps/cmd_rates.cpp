@@ -19,21 +19,6 @@ namespace {
 // More pairs than this would run for several minutes without a sign of progress (1e7 pairs: about 2 s).
 constexpr double max_montecarlo_samples = 1e9;
 
-enum class RateMethod { closed, quadrature, montecarlo };
-
-}  // namespace
-}  // namespace roughcool::app
-
-template <>
-struct roughcool::EnumNames<roughcool::app::RateMethod> {
-  static constexpr std::string_view parameter = "method";
-  static constexpr std::array table{EnumName{app::RateMethod::closed, "closed"},
-                                    EnumName{app::RateMethod::quadrature, "quadrature"},
-                                    EnumName{app::RateMethod::montecarlo, "montecarlo"}};
-};
-
-namespace roughcool::app {
-namespace {
 
 struct RatesArgs : CommandArgs {
   MaterialOptions material;

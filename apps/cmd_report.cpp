@@ -16,30 +16,8 @@
 namespace roughcool::app {
 namespace {
 
-// The paper's scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate, intermediate).
-enum class Scene { fig2, fig3, fig8 };
-
-}  // namespace
-}  // namespace roughcool::app
-
-template <>
-struct roughcool::EnumNames<roughcool::app::Scene> {
-  static constexpr std::string_view parameter = "scene";
-  static constexpr std::array table{EnumName{app::Scene::fig2, "fig2"}, EnumName{app::Scene::fig3, "fig3"},
-                                    EnumName{app::Scene::fig8, "fig8"}};
-};
-
-namespace roughcool::app {
-namespace {
-
-Material scene_material(Scene scene) {
-  switch (scene) {
-    case Scene::fig2: return {0.9, 0.5, 0.5, -1.0, 0.4};
-    case Scene::fig3: return {0.3, 0.2, 0.5, -1.0, 0.4};
-    case Scene::fig8: return {0.87, 0.25, 0.43, -1.0, 0.4};
-  }
-  return {};
-}
+using compare::Scene;
+using compare::scene_material;
 
 struct ReportArgs : CommandArgs {
   MaterialOptions material;

@@ -8,6 +8,7 @@
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/enum_names.hpp"
+#include "roughcool/theory/hcs_rates.hpp"
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
 
@@ -39,6 +40,7 @@ TEST_CASE("every enum table names each value once and parse inverts it") {
   check_table<Phase>();
   check_table<ContinuationParameter>();
   check_table<ContinuationEnd>();
+  check_table<RateMethod>();
 }
 
 TEST_CASE("the tables agree with the libraries' to_string") {

@@ -86,3 +86,20 @@ TEST_CASE("report: a simulation parameter out of range is refused before the out
   CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
   CHECK_FALSE(std::filesystem::exists(c.out_dir));
 }
+
+TEST_CASE("report: the scenes carry the materials of the paper's figure captions") {
+  // Fig. 2: eps = 0.9, mu = 0.5, beta0 = 0.5; Fig. 3: 0.3, 0.2, 0.5; Fig. 8 (cellulose acetate): 0.87, 0.25, 0.43.
+  const auto check = [](compare::Scene s, double eps, double mu, double beta0) {
+    const Material m = compare::scene_material(s);
+    CHECK(m.eps == eps);
+    CHECK(m.mu == mu);
+    CHECK(m.beta0 == beta0);
+    CHECK(m.beta_min == -1.0);
+    CHECK(m.q == 0.4);
+  };
+  check(compare::Scene::fig2, 0.9, 0.5, 0.5);
+  check(compare::Scene::fig3, 0.3, 0.2, 0.5);
+  check(compare::Scene::fig8, 0.87, 0.25, 0.43);
+  CHECK(enum_names<compare::Scene>().size() == 3);
+  CHECK(parse_enum<compare::Scene>("fig8") == compare::Scene::fig8);
+}

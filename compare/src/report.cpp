@@ -290,4 +290,13 @@ void Report::write() const {
   write_text(dir / "report.md", md);
 }
 
+Material scene_material(Scene scene) {
+  switch (scene) {
+    case Scene::fig2: return {0.9, 0.5, 0.5, -1.0, 0.4};
+    case Scene::fig3: return {0.3, 0.2, 0.5, -1.0, 0.4};
+    case Scene::fig8: return {0.87, 0.25, 0.43, -1.0, 0.4};
+  }
+  return {};
+}
+
 }  // namespace roughcool::compare

@@ -9,8 +9,27 @@
 
 #include "roughcool/compare/diagnostics.hpp"
 #include "roughcool/theory/asymptotic.hpp"
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/material.hpp"
 #include "roughcool/theory/provenance.hpp"
+
+namespace roughcool::compare {
+
+/// The paper's simulated scenes: Fig. 2 (rough phase), Fig. 3 (smooth phase), Fig. 8 (cellulose acetate,
+/// intermediate phase).
+enum class Scene { fig2, fig3, fig8 };
+
+/// The material of a scene, as the paper gives it (q = 0.4, no beta_min floor).
+Material scene_material(Scene scene);
+
+}  // namespace roughcool::compare
+
+template <>
+struct roughcool::EnumNames<roughcool::compare::Scene> {
+  static constexpr std::string_view parameter = "scene";
+  static constexpr std::array table{EnumName{compare::Scene::fig2, "fig2"}, EnumName{compare::Scene::fig3, "fig3"},
+                                    EnumName{compare::Scene::fig8, "fig8"}};
+};
 
 namespace roughcool::compare {
 

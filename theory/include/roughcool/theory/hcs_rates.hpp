@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "roughcool/theory/collision.hpp"
+#include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool {
@@ -87,5 +88,17 @@ ReducedRates printed_eq18(const Material& m, double alpha);
 /// (z - sin z) / 16 without cancellation: the sliding-branch integral int sqrt(u (1-u)) du.
 double z_minus_sin_z(double z);
 }  // namespace detail
+
+/// The three independent routes to the rates of Eq. (18): the closed form (hcs_reduced_rates), adaptive quadrature
+/// of the collision integral (hcs_quadrature.hpp) and Monte Carlo of the raw collision rule (hcs_montecarlo.hpp).
+enum class RateMethod { closed, quadrature, montecarlo };
+
+template <>
+struct EnumNames<RateMethod> {
+  static constexpr std::string_view parameter = "method";
+  static constexpr std::array table{EnumName{RateMethod::closed, "closed"},
+                                    EnumName{RateMethod::quadrature, "quadrature"},
+                                    EnumName{RateMethod::montecarlo, "montecarlo"}};
+};
 
 }  // namespace roughcool
