@@ -236,7 +236,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Per-call overhead and variants at the lead's operating point (hcs2, rtol 1e-10).
+  // Per-call overhead and variants at the default operating point (hcs2, rtol 1e-10).
   const Case& c = cases[1];
   fmt::print("\n### hcs2 at rtol 1e-10, atol 0: variants\n\n");
   fmt::print("| method | variant | max rel. error | median CPU time [us] | steps | rhs evals | jac evals |\n|---|---|---|---|---|---|---|\n");

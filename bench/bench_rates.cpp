@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
                               std::abs(pr.rot - q.reduced.rot) / max_abs(q.terms.rot)});
     }
   }
-  // Printed form at the ends of the mu range (where the spec predicts trouble).
+  // Printed form at the ends of the mu range (where cancellation is expected).
   double err_printed_extreme = 0;
   for (double mu : {1e-8, 1e-6, 1e6, 1e8})
     for (double alpha : {0.01, 1.0, 100.0}) {

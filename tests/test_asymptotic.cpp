@@ -344,10 +344,10 @@ TEST_CASE("roughcool::integrate with hcs_reduced_rates to long times: stable zer
 
 #include "roughcool/theory/cooling.hpp"
 
-TEST_CASE("The lead's cooling integrator (cool, Eq. 18) to tau = 1e100 ends where the zeros of f say") {
+TEST_CASE("The cooling integrator (cool, Eq. 18) to tau = 1e100 ends where the zeros of f say") {
   // T decays like tau^-2, so tau = 1e100 is ~230 e-folds of the ratio flow in s = ln tau: far past any transient.
   // Outputs every decade: with only {1e50, 1e100} a trial step of the integrator overflows R/(qT) and cool()
-  // throws "alpha = inf" (reported to the lead in the phase report).
+  // throws "alpha = inf".
   const std::vector<double> tau = log_spaced(1.0, 1e100, 101);
   const CoolingOptions o;  // full model, rtol 1e-10
   auto ratio = [](const CoolingPoint& p) { return p.R / p.T; };

@@ -174,7 +174,7 @@ TEST_CASE("hcs_rates: perfectly rough elastic spheres conserve the total energy 
 }
 
 TEST_CASE("hcs_rates: the printed Eq. (18) agrees at moderate parameters and fails where predicted") {
-  // Printed form (cos(gamma0) in the arctan denominators, as checked in the spec) vs the closed form: at
+  // Printed form (cos(gamma0) in the arctan denominators, as printed in the paper) vs the closed form: at
   // moderate mu both are accurate to rounding, 1e-12 of the largest term allows for the printed form's
   // gamma0 = pi/2 + atan(|cot gamma0|) round trip.
   RandomStream r(1883, 3);

@@ -163,7 +163,7 @@ TEST_CASE("simulation: elastic perfectly rough spheres equipartition T_rot -> T_
 }
 
 TEST_CASE("simulation: smooth inelastic spheres follow Haff's law before clustering") {
-  // Haff: dT/dtau = -(1-eps^2)/4 T^(3/2)  =>  T = (1 + (1-eps^2) tau / 8)^(-2) (spec, Symbols and units).
+  // Haff: dT/dtau = -(1-eps^2)/4 T^(3/2)  =>  T = (1 + (1-eps^2) tau / 8)^(-2) (Haff's law in the units of docs/theory.md).
   // Corrections: the non-Gaussian a2 of the homogeneous cooling state (van Noije & Ernst 1998, Granular Matter 1,
   // 57: |a2| < 0.01 at eps >= 0.9) changes the rate by 3 a2/16 < 0.2%; fluctuations of T for N = 3250 are ~1%.
   // The shearing instability grows on a time scale ~ 1/(1-eps^2): eps = 0.95 keeps the gas homogeneous up to

@@ -75,7 +75,7 @@ double max_lattice_phi(std::size_t N);
 /// Carnahan-Starling pair correlation at contact, g(a) = (1 - phi/2)/(1 - phi)^3.
 inline double carnahan_starling_g(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi)); }
 
-/// nu = (16/3) sqrt(pi/m) a^2 n g(a) (spec, "Symbols and units"): tau = nu sqrt(T_tr(0)) t. Units a = m = 1.
+/// nu = (16/3) sqrt(pi/m) a^2 n g(a) (docs/theory.md, units): tau = nu sqrt(T_tr(0)) t. Units a = m = 1.
 double collision_nu(double phi);
 
 /// Result of check_invariants(): empty `problems` means all hold.
