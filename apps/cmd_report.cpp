@@ -23,6 +23,7 @@ struct ReportArgs : CommandArgs {
   MaterialOptions material;
   compare::ReportConfig config;
   Scene scene = Scene::fig2;
+  compare::PaperDensity paper_density = compare::PaperDensity::diameter;
   bool no_plots = false;
   bool json = false;
 };
@@ -49,6 +50,9 @@ ReportResult run_report(const ReportArgs& a) {
   override_with("--q", m.q, a.material.m.q);
   validate(m);
   compare::ReportConfig c = a.config;
+  if (a.was_given("--phi") && a.was_given("--paper-density"))
+    throw InputError("--phi and --paper-density both set the packing fraction: give one of them");
+  if (!a.was_given("--phi")) c.phi = compare::paper_packing_fraction(a.paper_density);
   c.material = m;
   c.scene = scene + changed;
   c.plots = !a.no_plots;
@@ -99,7 +103,10 @@ void add_report_options(CLI::App& cmd, ReportArgs& a) {
   c->add_option("--N", args->config.N, "particles per replica")
       ->transform(count_in_range("N", 2))
       ->capture_default_str();
-  c->add_option("--phi", args->config.phi, "volume fraction")->capture_default_str();
+  c->add_option("--phi", args->config.phi, "packing fraction N (pi/6) a^3 / L^3 (default: --paper-density)");
+  add_enum_option(*c, "--paper-density", args->paper_density,
+                  "which reading of the paper's rho = 0.101 sets the packing fraction: diameter (a the diameter, as "
+                  "the paper defines it: phi = 0.012625) or radius (phi = 0.101)");
   c->add_option("--tc", args->config.tc, "t_c model duration in units of tau (0 = off)")->capture_default_str();
   c->add_option("--tau-max", args->config.tau_max, "end of the run and time of the diagnosed snapshot")
       ->capture_default_str();

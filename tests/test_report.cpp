@@ -3,6 +3,7 @@
 #include "roughcool/compare/report.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -102,4 +103,20 @@ TEST_CASE("report: the scenes carry the materials of the paper's figure captions
   check(compare::Scene::fig8, 0.87, 0.25, 0.43);
   CHECK(enum_names<compare::Scene>().size() == 3);
   CHECK(parse_enum<compare::Scene>("fig8") == compare::Scene::fig8);
+}
+
+TEST_CASE("report: the two readings of the paper's density and what a run records of its packing fraction") {
+  // Sec. 3.2: rho = (4 pi/3) a^3 N/V = 0.101. Packing fraction phi = (pi/6) d^3 N/V. With a = d: phi = rho/8;
+  // with a = d/2 (a radius): (4 pi/3)(d/2)^3 = (pi/6) d^3, so phi = rho.
+  const double rho = 0.101;
+  const double per_sphere_diameter = (4 * M_PI / 3) / (M_PI / 6);  // rho / phi when a is the diameter
+  CHECK(compare::paper_packing_fraction(compare::PaperDensity::diameter) == Approx(rho / per_sphere_diameter));
+  CHECK(compare::paper_packing_fraction(compare::PaperDensity::radius) == Approx(rho));
+  CHECK(parse_enum<compare::PaperDensity>("radius") == compare::PaperDensity::radius);
+  CHECK(enum_names<compare::PaperDensity>().size() == 2);
+  // The report's default is the paper's own definition of a (the diameter), and its provenance says so.
+  CHECK(compare::ReportConfig{}.phi == compare::paper_packing_fraction(compare::PaperDensity::diameter));
+  CHECK_THAT(compare::describe_packing_fraction(0.012625), Catch::Matchers::Contains("a the diameter"));
+  CHECK_THAT(compare::describe_packing_fraction(0.101), Catch::Matchers::Contains("a the radius"));
+  CHECK_THAT(compare::describe_packing_fraction(0.05), Catch::Matchers::Contains("chosen"));
 }

@@ -165,7 +165,8 @@ std::string stat(double x) { return std::isfinite(x) ? fmt::format("{:.4g}", x) 
 Provenance Report::provenance() const {
   const auto& c = c_;
   Provenance p = Provenance::for_command("report");
-  p.set("scene", c.scene).material(c.material).set("N", c.N).set("phi", c.phi).set("tc", c.tc)
+  p.set("scene", c.scene).material(c.material).set("N", c.N).set("phi", c.phi)
+      .set("phi_reading", describe_packing_fraction(c.phi)).set("tc", c.tc)
       .set("tau_max", c.tau_max).set("replicas", c.replicas).set("seed", c.seed)
       .set("theory", "Eq. (18) closed form, gsl-rk8pd, rtol 1e-10")
       .set("simulation", "event-driven molecular dynamics, the paper's protocol (docs/sim.md)")
@@ -251,8 +252,9 @@ void Report::write() const {
   if (plotted) md += "![cooling](cooling.png)\n\n";
   if (c_.dsmc_N > 0)
     md += fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation ({} particles x {} replicas) has no positions: "
-                      "its deviation from the theory is the Gaussian-closure error alone; the rest of the deviation of "
-                      "the event-driven simulation is finite size and spatial structure.\n\n",
+                      "its deviation from the theory is the Gaussian-closure error alone. Where the event-driven simulation "
+                      "departs from DSMC, space is involved (finite size, spatial structure): `roughcool analyze` on "
+                      "its snapshots measures whether the gas stayed homogeneous.\n\n",
                       c_.dsmc_N, c_.replicas);
   md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -297,6 +299,18 @@ Material scene_material(Scene scene) {
     case Scene::fig8: return {0.87, 0.25, 0.43, -1.0, 0.4};
   }
   return {};
+}
+
+double paper_packing_fraction(PaperDensity reading) {
+  constexpr double rho = 0.101;  // Sec. 3.2: rho = (4 pi/3) a^3 N/V
+  return reading == PaperDensity::diameter ? rho / 8 : rho;
+}
+
+std::string describe_packing_fraction(double phi) {
+  if (phi == paper_packing_fraction(PaperDensity::diameter))
+    return "the paper's rho = 0.101 read with a the diameter (phi = rho/8)";
+  if (phi == paper_packing_fraction(PaperDensity::radius)) return "the paper's rho = 0.101 read with a the radius";
+  return "chosen (neither reading of the paper's rho = 0.101)";
 }
 
 }  // namespace roughcool::compare

@@ -1,4 +1,7 @@
-# CLI tests of `roughcool report`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# CLI tests of `roughcool report`.
+# Included from tests/CMakeLists.txt this file registers the tests (roughcool_cli_test is defined there); run as
+# `cmake -DEXE=... -DWORK=... -P` it is the scripted test below: the density readings of docs/compare.md.
+if(NOT CMAKE_SCRIPT_MODE_FILE)
 # roughcool report (the quick-start job): runs, and rejects bad input with one line and exit code 2.
 roughcool_cli_test(report_short 0 "report fig2: eps=0.9" report --N 500 --dsmc-N 500 --tau-max 1 --replicas 1 --no-plots -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report)
 roughcool_cli_test(report_bad_scene 2 "scene = fig99 is out of range" report --scene fig99)
@@ -46,3 +49,54 @@ add_test(NAME cli_report_refused_keeps_earlier
     grep -q earlier $d/report.md && test ! -e $d/sim"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 roughcool_cli_test(report_dsmc_N_names_its_flag 2 "^roughcool: error: --dsmc-N: dsmc_N = " report --N 100 --tau-max 1 --dsmc-N 1000000000 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_dsmc_N)
+# The paper's density has two readings; both run by name, and a packing fraction given twice is refused.
+roughcool_cli_test(report_paper_density_radius 0 "\"phi\":0\\.101,\"phi_reading\":\"the paper's rho = 0\\.101 read with a the radius\""
+                   report --paper-density radius --N 400 --dsmc-N 0 --tau-max 0.2 --replicas 1 --no-plots --json
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_radius)
+roughcool_cli_test(report_paper_density_default_diameter 0 "\"phi\":0\\.012625,\"phi_reading\":\"the paper's rho = 0\\.101 read with a the diameter"
+                   report --N 400 --dsmc-N 0 --tau-max 0.2 --replicas 1 --no-plots --json
+                   -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_diameter)
+roughcool_cli_test(report_phi_and_paper_density_refused 2 "--phi and --paper-density both set the packing fraction"
+                   report --phi 0.05 --paper-density radius -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_both)
+add_test(NAME cli_report_paper_density_evidence
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_report_density
+                 -P ${CMAKE_CURRENT_LIST_FILE})
+set_tests_properties(cli_report_paper_density_evidence PROPERTIES TIMEOUT 300)
+return()
+endif()
+
+# docs/compare.md, "The paper's density": the Fig. 3 scene with both readings, as the page shows the commands. The
+# reference is the theory (Eq. 18) that the paper's Fig. 3 reports agreement with: read with a the diameter the
+# simulation follows it within a few standard errors; read as the radius its temperature is several times higher.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+foreach(reading radius diameter)
+  execute_process(COMMAND ${EXE} report --scene fig3 --paper-density ${reading} --replicas 2 --dsmc-N 0 --no-plots
+                          --json -o fig3-${reading}
+                  WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "report --paper-density ${reading} failed (${rc}): ${err}")
+  endif()
+  string(JSON T_sim GET "${out}" T_sim)
+  string(JSON T_se GET "${out}" T_se)
+  string(JSON T_theory GET "${out}" T_theory)
+  # CMake has no floating-point arithmetic: compare with a small awk program.
+  execute_process(COMMAND awk "BEGIN { r = ${T_sim} / ${T_theory}; s = ${T_se} / ${T_theory}; printf \"%.4f %.4f\", r, s }"
+                  OUTPUT_VARIABLE ratio_se)
+  separate_arguments(ratio_se)
+  list(GET ratio_se 0 ratio)
+  list(GET ratio_se 1 se)
+  message(STATUS "${reading}: T_MD/T_theory = ${ratio} +- ${se} at tau = 1e4")
+  if(reading STREQUAL "radius")
+    execute_process(COMMAND awk "BEGIN { exit !(${ratio} > 2) }" RESULT_VARIABLE far)
+    if(NOT far EQUAL 0)
+      message(FATAL_ERROR "read as the radius the Fig. 3 scene's T_MD/T_theory is ${ratio}, not several times 1")
+    endif()
+  else()
+    execute_process(COMMAND awk "BEGIN { d = ${ratio} - 1; if (d < 0) d = -d; exit !(d < 4 * ${se} + 0.01) }"
+                    RESULT_VARIABLE near)
+    if(NOT near EQUAL 0)
+      message(FATAL_ERROR "read with a the diameter the Fig. 3 scene's T_MD/T_theory is ${ratio} +- ${se}, not 1")
+    endif()
+  endif()
+endforeach()

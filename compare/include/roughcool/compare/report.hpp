@@ -22,7 +22,25 @@ enum class Scene { fig2, fig3, fig8 };
 /// The material of a scene, as the paper gives it (q = 0.4, no beta_min floor).
 Material scene_material(Scene scene);
 
+/// The two readings of the paper's density, rho = (4 pi/3) a^3 N/V = 0.101 (Sec. 3.2). With `a` the diameter, as
+/// the paper defines it (Sec. 2), the packing fraction (pi/6) a^3 N/V is rho/8 = 0.012625; with `a` read as the
+/// radius it is rho itself. docs/compare.md gives the evidence for the default (diameter).
+enum class PaperDensity { diameter, radius };
+
+/// The packing fraction of a reading of the paper's density.
+double paper_packing_fraction(PaperDensity reading);
+
+/// What a packing fraction is, for the provenance of a run: one of the paper's readings, or "chosen".
+std::string describe_packing_fraction(double phi);
+
 }  // namespace roughcool::compare
+
+template <>
+struct roughcool::EnumNames<roughcool::compare::PaperDensity> {
+  static constexpr std::string_view parameter = "paper_density";
+  static constexpr std::array table{EnumName{compare::PaperDensity::diameter, "diameter"},
+                                    EnumName{compare::PaperDensity::radius, "radius"}};
+};
 
 template <>
 struct roughcool::EnumNames<roughcool::compare::Scene> {
@@ -40,7 +58,7 @@ struct ReportConfig {
   std::string scene = "fig2";   ///< label used in titles and file names
   Material material{0.9, 0.5, 0.5, -1.0, 0.4};
   std::size_t N = 3250;         ///< particles per replica (paper: 3250)
-  double phi = 0.101;           ///< volume fraction (paper: 0.101)
+  double phi = 0.101 / 8;       ///< packing fraction: the paper's rho = 0.101 with a the diameter (PaperDensity)
   double tc = 0.0;              ///< t_c model duration (units of tau), 0 = off
   double tau_max = 1e4;
   int replicas = 2;
