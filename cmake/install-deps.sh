@@ -14,6 +14,8 @@ packages=(
   catch2               # tests (v2.13)
   librandom123-dev     # counter-based RNG streams (Philox)
   gnuplot-nox          # plots in reports and benchmarks
+  libhdf5-dev          # snapshots in HDF5 (C API)
+  python3-h5py         # the test of the documented h5py example
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

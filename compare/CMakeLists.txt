@@ -2,6 +2,7 @@
 roughcool_add_library(compare
   SOURCES
     src/diagnostics.cpp
+    src/analyze.cpp
     src/report.cpp
     src/derivation.cpp
   PUBLIC_LIBS roughcool::theory roughcool::sim

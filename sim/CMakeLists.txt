@@ -6,8 +6,9 @@ roughcool_add_library(sim
     src/engine.cpp
     src/engine_checkpoint.cpp
     src/snapshot.cpp
+    src/snapshot_hdf5.cpp
     src/run.cpp
     src/dsmc.cpp
     src/protocol.cpp
   PUBLIC_LIBS roughcool::theory
-  PRIVATE_LIBS fmt::fmt Threads::Threads)
+  PRIVATE_LIBS fmt::fmt Threads::Threads HDF5::HDF5)

@@ -59,7 +59,7 @@ function(roughcool_cli_file_test name file pattern)
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
 # One file per command (sim and dsmc also have the scripted tests cli_sim.cmake and cli_dsmc.cmake).
-foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits)
+foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc analyze numeric_limits)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cli/${command}.cmake)
 endforeach()
 
@@ -68,6 +68,8 @@ endforeach()
 roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
 roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
 roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
+roughcool_add_test(test_snapshot_hdf5 SOURCES test_snapshot_hdf5.cpp LIBS roughcool::sim HDF5::HDF5)
+roughcool_add_test(test_analyze SOURCES test_analyze.cpp LIBS roughcool::compare)
 roughcool_add_test(test_protocol SOURCES test_protocol.cpp LIBS roughcool::sim)
 add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_sim.cmake)

@@ -124,6 +124,21 @@ void Engine::velocities(std::vector<double>& v, std::vector<double>& w) const {
   }
 }
 
+void Engine::positions(std::vector<double>& r) const {
+  const std::size_t N = s_.N;
+  const double L = grid_.L;
+  r.resize(3 * N);
+  for (std::size_t i = 0; i < N; ++i) {
+    const std::size_t k = static_cast<std::size_t>(s_.id[i]);
+    for (int d = 0; d < 3; ++d) {
+      // A lazily advanced sphere may have left the box since its last event; fold it back.
+      double x = std::fmod(s_.position_now(i, d), L);
+      if (x < 0) x += L;
+      r[3 * k + d] = x < L ? x : 0.0;
+    }
+  }
+}
+
 InvariantReport Engine::check_invariants() const {
   InvariantReport r;
   const std::size_t N = s_.N;

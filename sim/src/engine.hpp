@@ -101,6 +101,8 @@ class Engine {
   InvariantReport check_invariants() const;
   /// Velocities and spins in engine units, original numbering.
   void velocities(std::vector<double>& v, std::vector<double>& w) const;
+  /// Positions at the current time, folded into [0, L), original numbering.
+  void positions(std::vector<double>& r) const;
   std::size_t memory_bytes() const {
     return s_.memory_bytes() + grid_.memory_bytes() + predictor_.memory_bytes() + step_.memory_bytes() +
            queue_.memory_bytes();

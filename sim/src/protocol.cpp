@@ -42,7 +42,7 @@ std::vector<double> tau_grid(const SeriesOptions& o) {
   return g;
 }
 
-std::string snapshot_name(std::size_t k, double tau) { return fmt::format("snapshot_{:03d}_tau_{:.6g}.bin", k, tau); }
+std::string snapshot_name(std::size_t k, double tau) { return fmt::format("snapshot_{:03d}_tau_{:.6g}.h5", k, tau); }
 
 double work_fraction(double tau, double T_tr, double tau_max) {
   if (!(tau > 0.0 && T_tr > 0.0)) return 0.0;
@@ -227,7 +227,8 @@ bool run_file(const fs::directory_entry& e) {
                       std::all_of(n.begin() + 8, n.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (digits) return e.is_directory();
   return n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" ||
-         (n.compare(0, 9, "snapshot_") == 0 && n.size() > 13 && n.compare(n.size() - 4, 4, ".bin") == 0);
+         (n.compare(0, 9, "snapshot_") == 0 && n.size() > 13 &&
+          (n.compare(n.size() - 4, 4, ".bin") == 0 || n.compare(n.size() - 3, 3, ".h5") == 0));  // .bin: older runs
 }
 }  // namespace
 

@@ -108,6 +108,9 @@ Snapshot Simulation::snapshot() const {
   s.stream = params().stream;
   s.collisions = collisions();
   velocities(s.v, s.w);
+  e_->positions(s.r);
+  s.box_length = box_length();
+  s.phi = params().phi;
   return s;
 }
 void Simulation::save_state(std::string& out) const { e_->save_state(out); }

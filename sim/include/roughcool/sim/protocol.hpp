@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "roughcool/sim/snapshot.hpp"
+#include "roughcool/sim/snapshot_hdf5.hpp"
 #include "roughcool/theory/error.hpp"
 
 namespace roughcool::sim {
@@ -58,7 +59,7 @@ enum class DirectoryUse {
 };
 
 /// Guards a run's output directory. Construction checks it for `use` (InputError for `fresh` when it holds another
-/// run's files: checkpoint.bin, timeseries.csv, series.csv, snapshot_*.bin or replica_* directories; with
+/// run's files: checkpoint.bin, timeseries.csv, series.csv, snapshot_*.h5 (snapshot_*.bin of older runs) or replica_* directories; with
 /// `replace` they are removed first). The caller then creates it. If the run fails (the guard is destroyed
 /// without keep()), a directory that did not exist before and is still empty is removed again.
 class RunDirectory {
@@ -79,7 +80,7 @@ class RunDirectory {
 /// different lengths agree where they overlap).
 std::vector<double> tau_grid(const SeriesOptions& o);
 
-/// Name of the snapshot file for the k-th requested tau.
+/// Name of the snapshot file for the k-th requested tau (an HDF5 file, snapshot_hdf5.hpp).
 std::string snapshot_name(std::size_t k, double tau);
 
 /// Progress callback: fraction of the run's collisions done, in [0, 1] (work_fraction()).
@@ -278,7 +279,7 @@ RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& pro
         s.provenance = provenance;
         const std::string f =
             (std::filesystem::path(o.dir) / snapshot_name(static_cast<std::size_t>(sp.snap), sp.tau)).string();
-        write_snapshot(f, s);
+        write_snapshot_hdf5(f, s);
         res.snapshots.push_back(f);
       }
     }

@@ -39,6 +39,12 @@ struct Snapshot {
   std::uint64_t seed = 0, stream = 0, collisions = 0;
   std::vector<double> v, w;  ///< 3N each, engine (scaled) units
   std::string provenance;    ///< "key: value" lines: program, version, model, method, parameters
+  /// Positions (event-driven snapshots in HDF5, snapshot_hdf5.hpp): 3N values in [0, box_length), units of the
+  /// diameter; empty when the snapshot has none (DSMC, and every binary snapshot).
+  std::vector<double> r;
+  std::vector<std::uint64_t> id;  ///< particle number of each row; empty: rows are particles 0..N-1
+  double box_length = 0;          ///< side L of the periodic box; 0 without positions
+  double phi = 0;                 ///< packing fraction N (pi/6) a^3 / L^3; 0 without positions
 
   /// Physical velocity component (units sqrt(T_tr(0))) of particle i, dimension d.
   double v_phys(std::size_t i, int d) const { return v[3 * i + static_cast<std::size_t>(d)] / scale; }
@@ -47,7 +53,8 @@ struct Snapshot {
 
 /// Writes through a temporary file and rename(2). Throws InputError if the file cannot be written.
 void write_snapshot(const std::string& path, const Snapshot& s);
-/// Reads and verifies magic, version, size and checksum. Throws InputError on any mismatch.
+/// Reads a snapshot of either format: an HDF5 file (snapshot_hdf5.hpp) or the binary format above, whose magic,
+/// version, size and checksum it verifies. Throws InputError on any mismatch.
 Snapshot read_snapshot(const std::string& path);
 
 /// The start of a snapshot's provenance: program, version, command, model, method, the material and the cohesion

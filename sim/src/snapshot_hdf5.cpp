@@ -1,0 +1,312 @@
+#include "roughcool/sim/snapshot_hdf5.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstring>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <vector>
+
+#include "roughcool/theory/error.hpp"
+#include "roughcool/theory/output_file.hpp"
+
+namespace roughcool::sim {
+
+namespace {
+
+constexpr char hdf5_signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+constexpr const char* format_name = "roughcool snapshot";
+
+// The HDF5 library keeps global state; replicas write their snapshots from several threads, and a build of the
+// library need not be thread-safe, so every use goes through this lock.
+std::mutex& hdf5_lock() {
+  static std::mutex m;
+  return m;
+}
+
+// Raised inside this file when an HDF5 call fails; turned into the InputError of the caller.
+struct Hdf5Failure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+hid_t checked(hid_t id, const char* what) {
+  if (id < 0) throw Hdf5Failure(what);
+  return id;
+}
+void checked(herr_t rc, const char* what, int) {
+  if (rc < 0) throw Hdf5Failure(what);
+}
+
+// One HDF5 identifier, closed with its own close function.
+class Handle {
+ public:
+  Handle(hid_t id, herr_t (*close)(hid_t), const char* what) : id_(checked(id, what)), close_(close) {}
+  ~Handle() {
+    if (id_ >= 0) close_(id_);
+  }
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+Handle utf8_string_type() {
+  Handle t(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  checked(H5Tset_size(t, H5T_VARIABLE), "string size", 0);
+  checked(H5Tset_cset(t, H5T_CSET_UTF8), "string encoding", 0);
+  return t;
+}
+
+void put_attribute(hid_t loc, const char* name, hid_t file_type, hid_t mem_type, const void* value) {
+  Handle space(H5Screate(H5S_SCALAR), H5Sclose, "attribute space");
+  Handle a(H5Acreate2(loc, name, file_type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, name);
+  checked(H5Awrite(a, mem_type, value), name, 0);
+}
+void put_double(hid_t loc, const char* name, double x) {
+  put_attribute(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &x);
+}
+void put_u64(hid_t loc, const char* name, std::uint64_t x) {
+  put_attribute(loc, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, &x);
+}
+void put_i64(hid_t loc, const char* name, std::int64_t x) {
+  put_attribute(loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &x);
+}
+void put_string(hid_t loc, const char* name, const std::string& text) {
+  const Handle t = utf8_string_type();
+  const char* p = text.c_str();
+  put_attribute(loc, name, t, t, &p);
+}
+
+void put_array(hid_t file, const char* name, const std::vector<double>& x, std::size_t N) {
+  const hsize_t dims[2] = {N, 3};
+  Handle space(H5Screate_simple(2, dims, nullptr), H5Sclose, name);
+  Handle d(H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose, name);
+  checked(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data()), name, 0);
+}
+
+// The provenance fields as attributes of the group /provenance: a value that reads as a JSON number or bool is
+// stored as a number, anything else as its text (the whole text is also the root attribute "provenance").
+void put_provenance_fields(hid_t file, const std::string& text) {
+  Handle g(H5Gcreate2(file, "provenance", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "provenance group");
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(pos, end - pos);
+    pos = end + 1;
+    const std::size_t colon = line.find(": ");
+    if (colon == std::string::npos || colon == 0) continue;
+    const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+    if (H5Aexists(g, key.c_str()) > 0) continue;  // the first of repeated keys
+    const auto j = nlohmann::json::parse(value, nullptr, false);
+    if (j.is_number_unsigned()) put_u64(g, key.c_str(), j.get<std::uint64_t>());
+    else if (j.is_number_integer()) put_i64(g, key.c_str(), j.get<std::int64_t>());
+    else if (j.is_number_float()) put_double(g, key.c_str(), j.get<double>());
+    else put_string(g, key.c_str(), value);
+  }
+}
+
+// CRC-32 of what the file stores: the scalar attributes (in the order of the layout table of docs/snapshots.md),
+// the provenance text, then the arrays. HDF5's own format (the oldest, which every reader reads) checksums none of it.
+std::uint32_t content_crc(const Snapshot& s, double engine_scale) {
+  std::string bytes;
+  const auto add = [&bytes](const void* p, std::size_t n) { bytes.append(static_cast<const char*>(p), n); };
+  const double reals[] = {s.tau, s.T_tr, s.T_rot, s.q, engine_scale, s.box_length, s.phi};
+  const std::uint64_t counts[] = {s.N, s.seed, s.stream, s.collisions};
+  add(reals, sizeof reals);
+  add(counts, sizeof counts);
+  add(s.provenance.data(), s.provenance.size());
+  add(s.v.data(), 8 * s.v.size());
+  add(s.w.data(), 8 * s.w.size());
+  add(s.r.data(), 8 * s.r.size());
+  add(s.id.data(), 8 * s.id.size());
+  return detail::crc32(bytes.data(), bytes.size());
+}
+
+std::string build_image(const Snapshot& s) {
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
+  checked(H5Pset_fapl_core(fapl, 1 << 20, 0), "in-memory file", 0);  // built in memory, written atomically after
+  Handle file(H5Fcreate("snapshot.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "file");
+  put_string(file, "format", format_name);
+  put_u64(file, "format_version", hdf5_snapshot_version);
+  put_u64(file, "N", s.N);
+  put_double(file, "tau", s.tau);
+  put_double(file, "T_tr", s.T_tr);
+  put_double(file, "T_rot", s.T_rot);
+  put_double(file, "q", s.q);
+  put_double(file, "engine_scale", s.scale);
+  put_u64(file, "seed", s.seed);
+  put_u64(file, "stream", s.stream);
+  put_u64(file, "collisions", s.collisions);
+  put_string(file, "provenance", s.provenance);
+  // Physical values in the file: a reader needs no scale.
+  Snapshot stored = s;
+  stored.scale = 1.0;
+  for (std::size_t k = 0; k < s.v.size(); ++k) {
+    stored.v[k] = s.v[k] / s.scale;
+    stored.w[k] = s.w[k] / s.scale;
+  }
+  if (stored.id.empty())
+    for (std::uint64_t k = 0; k < s.N; ++k) stored.id.push_back(k);
+  if (stored.r.empty()) stored.box_length = stored.phi = 0.0;
+  put_array(file, "velocity", stored.v, s.N);
+  put_array(file, "angular_velocity", stored.w, s.N);
+  if (!s.r.empty()) {
+    put_double(file, "box_length", s.box_length);
+    put_double(file, "phi", s.phi);
+    put_array(file, "position", s.r, s.N);
+  }
+  {
+    const hsize_t dims[1] = {s.N};
+    Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose, "id");
+    Handle d(H5Dcreate2(file, "id", H5T_STD_U64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose, "id");
+    checked(H5Dwrite(d, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, stored.id.data()), "id", 0);
+  }
+  put_u64(file, "checksum_crc32", content_crc(stored, s.scale));
+  put_provenance_fields(file, s.provenance);
+  checked(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush", 0);
+  const ssize_t n = H5Fget_file_image(file, nullptr, 0);
+  if (n <= 0) throw Hdf5Failure("file image");
+  std::string image(static_cast<std::size_t>(n), '\0');
+  if (H5Fget_file_image(file, image.data(), image.size()) != n) throw Hdf5Failure("file image");
+  return image;
+}
+
+bool has_attribute(hid_t loc, const char* name) { return H5Aexists(loc, name) > 0; }
+
+template <class T>
+T get_number(hid_t loc, const char* name, hid_t mem_type) {
+  if (!has_attribute(loc, name)) throw Hdf5Failure(name);
+  Handle a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose, name);
+  Handle space(H5Aget_space(a), H5Sclose, name);
+  Handle t(H5Aget_type(a), H5Tclose, name);
+  const H5T_class_t c = H5Tget_class(t);
+  if (H5Sget_simple_extent_npoints(space) != 1 || (c != H5T_INTEGER && c != H5T_FLOAT)) throw Hdf5Failure(name);
+  T x{};
+  checked(H5Aread(a, mem_type, &x), name, 0);
+  return x;
+}
+double get_double(hid_t loc, const char* name) { return get_number<double>(loc, name, H5T_NATIVE_DOUBLE); }
+std::uint64_t get_u64(hid_t loc, const char* name) { return get_number<std::uint64_t>(loc, name, H5T_NATIVE_UINT64); }
+
+std::string get_string(hid_t loc, const char* name) {
+  if (!has_attribute(loc, name)) throw Hdf5Failure(name);
+  Handle a(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose, name);
+  Handle space(H5Aget_space(a), H5Sclose, name);
+  Handle t(H5Aget_type(a), H5Tclose, name);
+  if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) <= 0 || H5Sget_simple_extent_npoints(space) != 1)
+    throw Hdf5Failure(name);
+  const Handle mem = utf8_string_type();
+  char* p = nullptr;
+  checked(H5Aread(a, mem, &p), name, 0);
+  std::string text = p ? p : "";
+  H5free_memory(p);
+  return text;
+}
+
+// A dataset of exactly N rows of `cols` values (cols = 0: one dimension).
+template <class T>
+std::vector<T> get_array(hid_t file, const char* name, std::uint64_t N, int cols, hid_t mem_type) {
+  if (H5Lexists(file, name, H5P_DEFAULT) <= 0) throw Hdf5Failure(name);
+  Handle d(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose, name);
+  Handle space(H5Dget_space(d), H5Sclose, name);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  hsize_t dims[2] = {0, 0};
+  if (rank != (cols == 0 ? 1 : 2) || H5Sget_simple_extent_dims(space, dims, nullptr) != rank || dims[0] != N ||
+      (cols > 0 && dims[1] != static_cast<hsize_t>(cols)))
+    throw Hdf5Failure(name);
+  std::vector<T> x(static_cast<std::size_t>(N) * static_cast<std::size_t>(cols == 0 ? 1 : cols));
+  checked(H5Dread(d, mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, x.data()), name, 0);
+  return x;
+}
+
+Snapshot parse_image(const std::string& path, const std::string& bytes) {
+  const auto bad = [&](const std::string& why) { return InputError(fmt::format("snapshot '{}' is {}", path, why)); };
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
+  checked(H5Pset_fapl_core(fapl, 1 << 20, 0), "in-memory file", 0);
+  checked(H5Pset_file_image(fapl, const_cast<char*>(bytes.data()), bytes.size()), "file image", 0);
+  const hid_t opened = H5Fopen("snapshot.h5", H5F_ACC_RDONLY, fapl);
+  if (opened < 0) throw bad("truncated or corrupt (the HDF5 library cannot open it)");
+  Handle file(opened, H5Fclose, "file");
+  if (!has_attribute(file, "format") || get_string(file, "format") != format_name)
+    throw bad("not a roughcool snapshot (an HDF5 file without the attribute format = \"roughcool snapshot\")");
+  const std::uint64_t version = get_u64(file, "format_version");
+  if (version != hdf5_snapshot_version) throw bad(fmt::format("of an unknown format version ({})", version));
+  Snapshot s;
+  s.N = get_u64(file, "N");
+  // 56 bytes per particle at least (v, w, id): a count the file cannot hold is refused before anything is allocated.
+  if (s.N == 0 || s.N > bytes.size() / 56) throw bad("truncated or corrupt (particle count)");
+  s.tau = get_double(file, "tau");
+  s.T_tr = get_double(file, "T_tr");
+  s.T_rot = get_double(file, "T_rot");
+  s.q = get_double(file, "q");
+  s.seed = get_u64(file, "seed");
+  s.stream = get_u64(file, "stream");
+  s.collisions = get_u64(file, "collisions");
+  s.provenance = get_string(file, "provenance");
+  s.scale = 1.0;
+  const double engine_scale = get_double(file, "engine_scale");
+  s.v = get_array<double>(file, "velocity", s.N, 3, H5T_NATIVE_DOUBLE);
+  s.w = get_array<double>(file, "angular_velocity", s.N, 3, H5T_NATIVE_DOUBLE);
+  s.id = get_array<std::uint64_t>(file, "id", s.N, 0, H5T_NATIVE_UINT64);
+  if (H5Lexists(file, "position", H5P_DEFAULT) > 0) {
+    s.r = get_array<double>(file, "position", s.N, 3, H5T_NATIVE_DOUBLE);
+    s.box_length = get_double(file, "box_length");
+    s.phi = get_double(file, "phi");
+    if (!(s.box_length > 0.0) || !std::isfinite(s.box_length)) throw bad("corrupt (box_length)");
+  }
+  if (content_crc(s, engine_scale) != get_u64(file, "checksum_crc32")) throw bad("corrupt (checksum mismatch)");
+  return s;
+}
+
+}  // namespace
+
+namespace detail {
+
+bool is_hdf5_image(std::string_view bytes) {
+  return bytes.size() >= 8 && std::memcmp(bytes.data(), hdf5_signature, 8) == 0;
+}
+
+Snapshot read_snapshot_hdf5_image(const std::string& path, const std::string& bytes) {
+  if (!is_hdf5_image(bytes)) throw InputError(fmt::format("snapshot '{}' is not an HDF5 file", path));
+  const std::lock_guard<std::mutex> lock(hdf5_lock());
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures become one message of ours, not an HDF5 error trace
+  try {
+    return parse_image(path, bytes);
+  } catch (const Hdf5Failure& e) {
+    throw InputError(fmt::format("snapshot '{}' is corrupt (cannot read '{}')", path, e.what()));
+  }
+}
+
+}  // namespace detail
+
+void write_snapshot_hdf5(const std::string& path, const Snapshot& s) {
+  if (s.N == 0 || s.v.size() != 3 * s.N || s.w.size() != 3 * s.N || !(s.r.empty() || s.r.size() == 3 * s.N) ||
+      !(s.id.empty() || s.id.size() == s.N))
+    throw std::invalid_argument("write_snapshot_hdf5: array sizes != 3N (N for ids)");
+  if (!s.r.empty() && !(s.box_length > 0.0)) throw std::invalid_argument("write_snapshot_hdf5: box_length <= 0");
+  std::string image;
+  {
+    const std::lock_guard<std::mutex> lock(hdf5_lock());
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    try {
+      image = build_image(s);
+    } catch (const Hdf5Failure& e) {
+      throw InputError(fmt::format("cannot write snapshot '{}': the HDF5 library failed at '{}'", path, e.what()));
+    }
+  }
+  write_file_atomically(path, image);
+}
+
+Snapshot read_snapshot_hdf5(const std::string& path) {
+  return detail::read_snapshot_hdf5_image(path, detail::read_file(path, "snapshot"));
+}
+
+}  // namespace roughcool::sim

@@ -1,0 +1,96 @@
+# CLI tests of `roughcool analyze`. Included from tests/CMakeLists.txt it registers the tests; run as
+# cmake -DEXE=... -DWORK=... -DDOC=docs/snapshots.md [-DPYTHON=...] -P analyze.cmake it is the scripted test: a short
+# sim and dsmc run analysed end to end, truncated, foreign and mismatched snapshots (one line, exit 2), and the
+# h5py example of docs/snapshots.md on a real snapshot (when a Python with h5py is installed).
+if(NOT CMAKE_SCRIPT_MODE_FILE)
+  roughcool_cli_test(analyze_grid_below_range 2 "--grid: grid = 1 is out of range: allowed an integer in \\[2, 100\\]"
+                     analyze --grid 1 missing.h5)
+  roughcool_cli_test(analyze_no_file 2 "snapshots is required" analyze)
+  roughcool_cli_test(analyze_missing_file 2 "cannot read snapshot 'no-such-snapshot.h5'" analyze no-such-snapshot.h5)
+  # A Python that has h5py: the one on PATH, or the system's (Debian's python3-h5py).
+  set(python_with_h5py "")
+  find_program(ROUGHCOOL_PYTHON3 python3)
+  foreach(candidate ${ROUGHCOOL_PYTHON3} /usr/bin/python3)
+    if(python_with_h5py STREQUAL "" AND EXISTS ${candidate})
+      execute_process(COMMAND ${candidate} -c "import h5py" RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+      if(rc EQUAL 0)
+        set(python_with_h5py ${candidate})
+      endif()
+    endif()
+  endforeach()
+  add_test(NAME cli_analyze
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_analyze
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/snapshots.md -DPYTHON=${python_with_h5py}
+            -P ${CMAKE_CURRENT_LIST_DIR}/analyze.cmake)
+  set_tests_properties(cli_analyze PROPERTIES TIMEOUT 120)
+  return()
+endif()
+
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(command analyze)
+include(${CMAKE_CURRENT_LIST_DIR}/run_helpers.cmake)
+
+function(must_run)
+  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "roughcool ${ARGN} failed (${rc}): ${err}")
+  endif()
+endfunction()
+# `roughcool analyze ARGS...` must exit 0 and print text matching every pattern after PATTERNS.
+function(analyze_matches)
+  cmake_parse_arguments(arg "" "" "ARGS;PATTERNS" ${ARGN})
+  execute_process(COMMAND ${EXE} analyze ${arg_ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "roughcool analyze ${arg_ARGS} failed (${rc}): ${err}")
+  endif()
+  foreach(p ${arg_PATTERNS})
+    if(NOT out MATCHES "${p}")
+      message(FATAL_ERROR "roughcool analyze ${arg_ARGS}: no '${p}' in:\n${out}")
+    endif()
+  endforeach()
+endfunction()
+
+# End to end: a short event-driven run and a DSMC run, analysed.
+must_run(sim --N 500 --tau-max 4 --snapshot-tau 2,4 --seed 3 --out ${WORK}/run)
+must_run(dsmc --N 500 --tau-max 2 --snapshot-tau 2 --seed 3 --out ${WORK}/dsmc)
+set(s2 ${WORK}/run/snapshot_000_tau_2.h5)
+set(s4 ${WORK}/run/snapshot_001_tau_4.h5)
+set(d2 ${WORK}/dsmc/snapshot_000_tau_2.h5)
+analyze_matches(ARGS ${s2} ${s4} --json
+  PATTERNS "^{\"meta\":{\"program\":\"roughcool\"" "\"flow_energy_fraction\":[-0-9.e]+,\"flow_energy_fraction_se\":"
+           "\"homogeneous\":true" "\"pairs\":1," "\"lognormal_verdict\":\"(consistent|rejected|mixed)"
+           "\"a11\":[-0-9.e]+,\"a11_se\":")
+analyze_matches(ARGS ${s4} --grid 5
+  PATTERNS "spatial.grid = 5\n" "spatial.homogeneous = (true|false)\n" "spin.fast_spinner_count = [0-9]+\n"
+           "persistence = not applicable")
+analyze_matches(ARGS ${d2} --json PATTERNS "\"spatial\":\"not applicable: the snapshots hold no positions")
+
+# Truncated, foreign and mismatched snapshots: one line, exit 2.
+execute_process(COMMAND head -c 3000 ${s4} OUTPUT_FILE ${WORK}/truncated.h5)
+run_bad("truncated snapshot" ${WORK}/truncated.h5)
+run_bad("foreign file (a time series)" ${WORK}/run/timeseries.csv)
+run_bad("event-driven and DSMC snapshots together" ${s4} ${d2})
+must_run(sim --N 500 --eps 0.5 --tau-max 2 --snapshot-tau 2 --seed 3 --out ${WORK}/other)
+run_bad("snapshots of different eps" ${s2} ${WORK}/other/snapshot_000_tau_2.h5)
+execute_process(COMMAND ${EXE} analyze ${s2} ${WORK}/other/snapshot_000_tau_2.h5 ERROR_VARIABLE err)
+if(NOT err MATCHES "does not match .*: eps = 0.5 against 0.9")
+  message(FATAL_ERROR "the mismatch is not named: '${err}'")
+endif()
+
+# The h5py example of docs/snapshots.md, as printed there, on the snapshot above.
+if(PYTHON STREQUAL "")
+  message(STATUS "no Python with h5py: the documented h5py example is not run")
+  return()
+endif()
+file(READ ${DOC} doc)
+string(REGEX MATCH "<!-- h5py example -->\n```python\n([^`]*)```" found "${doc}")
+if(NOT found)
+  message(FATAL_ERROR "docs/snapshots.md has no h5py example block")
+endif()
+file(WRITE ${WORK}/show_snapshot.py "${CMAKE_MATCH_1}")
+execute_process(COMMAND ${PYTHON} ${WORK}/show_snapshot.py ${s4} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "N = 500, tau = 4, phi = 0.101" OR NOT out MATCHES "eps = 0.9"
+   OR NOT out MATCHES "T_tr from the velocities = [0-9.]+ \\(attribute [0-9.]+\\)")
+  message(FATAL_ERROR "the h5py example failed (${rc}): ${out} ${err}")
+endif()
