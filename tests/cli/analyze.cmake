@@ -78,6 +78,22 @@ if(NOT err MATCHES "does not match .*: eps = 0.5 against 0.9")
   message(FATAL_ERROR "the mismatch is not named: '${err}'")
 endif()
 
+# The commands of docs/analyze.md ("What the paper's scenes show"), as printed there, and the claims made of them.
+must_run(sim --tau-max 1e4 --snapshot-tau 10,100,1000,1e4 --replicas 4 --threads 1 --out ${WORK}/fig2)
+file(GLOB fig2 ${WORK}/fig2/replica_*/snapshot_003_tau_10000.h5)
+analyze_matches(ARGS ${fig2} PATTERNS "spatial.homogeneous = false\n" "spatial.homogeneous_snapshots = 0\n"
+                                      "spin.fast_spinner_count = 0 ")
+file(GLOB fig2_early ${WORK}/fig2/replica_*/snapshot_001_tau_100.h5)
+analyze_matches(ARGS ${fig2_early} PATTERNS "spatial.homogeneous = true\n")
+must_run(sim --phi 0.0126 --tau-max 1e4 --snapshot-tau 1e3,1e4 --replicas 4 --threads 1 --out ${WORK}/fig2_dilute)
+file(GLOB dilute ${WORK}/fig2_dilute/replica_*/snapshot_001_tau_10000.h5)
+analyze_matches(ARGS ${dilute} PATTERNS "spatial.homogeneous = true\n" "spatial.homogeneous_snapshots = 4\n")
+must_run(sim --eps 0.87 --mu 0.25 --beta0 0.43 --tau-max 1e6 --snapshot-tau 1e4,1e5,1e6 --out ${WORK}/fig8)
+file(GLOB fig8 ${WORK}/fig8/snapshot_*.h5)
+analyze_matches(ARGS ${fig8} PATTERNS "persistence.top_spinner_persistence = 1 " "spin.lognormal_verdict = rejected\n")
+analyze_matches(ARGS ${WORK}/fig8/snapshot_002_tau_1e+06.h5
+                PATTERNS "spin.fast_spinner_count = 5\n" "spin.fast_spinner_share = 0.998")
+
 # The h5py example of docs/snapshots.md, as printed there, on the snapshot above.
 if(PYTHON STREQUAL "")
   message(STATUS "no Python with h5py: the documented h5py example is not run")
