@@ -1,5 +1,6 @@
 // HDF5 snapshots: round trip with positions and ids, DSMC-like snapshots without positions, the provenance as
-// attributes, binary snapshots still read, and truncated, corrupt and foreign files refused.
+// attributes; truncated (at any length), corrupt (a flipped byte anywhere), foreign and changed-in-place files refused
+// with one line naming the file.
 #include "roughcool/sim/snapshot_hdf5.hpp"
 
 #include <hdf5.h>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "roughcool/sim/protocol.hpp"
@@ -49,6 +51,13 @@ std::string bytes_of(const std::string& f) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 void put_bytes(const std::string& f, const std::string& b) { std::ofstream(f, std::ios::binary) << b; }
+
+// The message of a refused snapshot: one line that names the file.
+void check_one_line(const InputError& e, const std::string& f) {
+  const std::string m = e.what();
+  CHECK(m.find('\n') == std::string::npos);
+  CHECK(m.find("snapshot '" + f + "'") != std::string::npos);
+}
 
 }  // namespace
 
@@ -174,4 +183,135 @@ TEST_CASE("hdf5 snapshot: the event-driven run writes positions inside the box, 
     }
   }
   CHECK(std::sqrt(closest) >= 1.0 - 1e-9);  // hard spheres of diameter 1 never overlap
+}
+
+// A flipped bit in the HDF5 metadata of a snapshot crashed the HDF5 library (segmentation fault) or hung it: the
+// checksum of the user block is now verified before the library reads anything.
+TEST_CASE("hdf5 snapshot: a flipped byte anywhere in the file is refused with one line, before HDF5 reads it") {
+  const std::string f = test::scratch_file("snap_flip.h5").string();
+  write_snapshot_hdf5(f, sample(true));
+  const std::string good = bytes_of(f);
+  REQUIRE(good.size() > 512);
+  std::size_t refused = 0, named = 0;
+  for (const char mask : {'\x01', '\xff'}) {
+    for (std::size_t i = 0; i < good.size(); ++i) {
+      std::string b = good;
+      b[i] ^= mask;
+      try {
+        detail::read_snapshot_hdf5_image(f, b);  // what read_snapshot(f) does with the file's bytes
+      } catch (const InputError& e) {
+        ++refused;
+        const std::string m = e.what();
+        if (m.find('\n') == std::string::npos && m.find("snapshot '" + f + "'") != std::string::npos) ++named;
+      }
+    }
+  }
+  CHECK(refused == 2 * good.size());
+  CHECK(named == refused);
+  // The same through the file, at a byte of the HDF5 superblock, of the user block and of the last array.
+  for (const std::size_t i : {std::size_t{3}, std::size_t{100}, std::size_t{512 + 9}, good.size() - 1}) {
+    std::string b = good;
+    b[i] ^= '\x04';
+    put_bytes(f, b);
+    try {
+      read_snapshot(f);
+      FAIL("a snapshot with byte " << i << " flipped was read");
+    } catch (const InputError& e) {
+      check_one_line(e, f);
+    }
+  }
+}
+
+TEST_CASE("hdf5 snapshot: a file cut at any length, or lengthened, is refused with one line") {
+  const std::string f = test::scratch_file("snap_cut.h5").string();
+  write_snapshot_hdf5(f, sample(false));
+  const std::string good = bytes_of(f);
+  std::size_t refused = 0;
+  for (std::size_t n = 0; n < good.size(); ++n) {
+    try {
+      detail::read_snapshot_hdf5_image(f, good.substr(0, n));
+    } catch (const InputError& e) {
+      ++refused;
+      if (n % 997 == 0) check_one_line(e, f);
+    }
+  }
+  CHECK(refused == good.size());
+  for (const std::size_t n : {std::size_t{0}, std::size_t{20}, std::size_t{600}, good.size() - 1}) {
+    put_bytes(f, good.substr(0, n));
+    try {
+      read_snapshot(f);
+      FAIL("a snapshot cut to " << n << " bytes was read");
+    } catch (const InputError& e) {
+      check_one_line(e, f);
+    }
+  }
+  put_bytes(f, good + std::string(8, '\0'));
+  try {
+    read_snapshot(f);
+    FAIL("a lengthened snapshot was read");
+  } catch (const InputError& e) {
+    check_one_line(e, f);
+    CHECK(std::string(e.what()).find("header says") != std::string::npos);
+  }
+}
+
+TEST_CASE("hdf5 snapshot: foreign files are refused with one line") {
+  const std::string f = test::scratch_file("snap_foreign.h5").string();
+  // An HDF5 file with a user block that is not ours, a text file, and our magic before anything else.
+  {
+    const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    REQUIRE(H5Pset_userblock(fcpl, 512) >= 0);
+    const hid_t file = H5Fcreate(f.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    H5Fclose(file);
+    H5Pclose(fcpl);
+  }
+  const std::string text = "tau,T_tr,T_rot\n0,1,0\n";
+  const std::string magic_only = "RCSNAPH5" + std::string(600, 'x');
+  for (const std::string& b : {bytes_of(f), text, magic_only}) {
+    put_bytes(f, b);
+    try {
+      read_snapshot(f);
+      FAIL("a foreign file was read");
+    } catch (const InputError& e) {
+      check_one_line(e, f);
+    }
+  }
+}
+
+// h5py's mode "r+" goes through the same HDF5 library: the file is changed by that library in place (an attribute
+// rewritten with the same size, a value of an array) and no longer matches its checksum. The test with h5py itself
+// is in cli_analyze.
+TEST_CASE("hdf5 snapshot: a snapshot changed in place by the HDF5 library (as h5py r+ does) is refused") {
+  const std::string f = test::scratch_file("snap_rplus.h5").string();
+  write_snapshot_hdf5(f, sample(true));
+  const std::size_t size = bytes_of(f).size();
+  {
+    const hid_t file = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t a = H5Aopen(file, "tau", H5P_DEFAULT);
+    const double tau = 99.0;
+    REQUIRE(H5Awrite(a, H5T_NATIVE_DOUBLE, &tau) >= 0);
+    H5Aclose(a);
+    H5Fclose(file);
+  }
+  CHECK(bytes_of(f).size() == size);  // the size alone does not tell
+  try {
+    read_snapshot(f);
+    FAIL("a snapshot with a rewritten attribute was read");
+  } catch (const InputError& e) {
+    check_one_line(e, f);
+    CHECK(std::string(e.what()).find("checksum") != std::string::npos);
+  }
+  write_snapshot_hdf5(f, sample(true));
+  {
+    const hid_t file = H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    REQUIRE(file >= 0);
+    const hid_t d = H5Dopen2(file, "velocity", H5P_DEFAULT);
+    std::vector<double> v(12, 0.0);
+    REQUIRE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0);
+    H5Dclose(d);
+    H5Fclose(file);
+  }
+  CHECK_THROWS_AS(read_snapshot(f), InputError);
 }

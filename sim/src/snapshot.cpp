@@ -86,7 +86,7 @@ void write_snapshot(const std::string& path, const Snapshot& s) {
 
 Snapshot read_snapshot(const std::string& path) {
   std::string b = detail::read_file(path, "snapshot");
-  if (detail::is_hdf5_image(b)) return detail::read_snapshot_hdf5_image(path, b);  // what runs write now
+  if (detail::is_hdf5_snapshot(b)) return detail::read_snapshot_hdf5_image(path, b);  // what runs write now
   const auto bad = [&](const char* why) { return InputError(fmt::format("snapshot '{}' is {}", path, why)); };
   if (b.size() < fixed_size || std::memcmp(b.data(), magic, 8) != 0) throw bad("not a roughcool snapshot");
   const auto v = get_at<std::uint32_t>(b, 8);

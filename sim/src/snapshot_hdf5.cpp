@@ -17,8 +17,19 @@ namespace roughcool::sim {
 
 namespace {
 
-constexpr char hdf5_signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
 constexpr const char* format_name = "roughcool snapshot";
+
+// The file starts with an HDF5 user block (which every HDF5 reader skips) that frames the HDF5 file after it:
+//   0  8  magic "RCSNAPH5"
+//   8  4  uint32 format version (hdf5_snapshot_version)
+//  12  4  uint32 CRC-32 (Boost.CRC crc_32_type) of the bytes from checked_from (24) to the end
+//  16  8  uint64 size of the whole file
+//  24     a line of text saying what the file is, then zeros up to user_block_size
+// The checksum is verified before the HDF5 library sees a byte: the library is not hardened against damaged files
+// (a flipped bit in its metadata can crash or hang it), so damage is caught here.
+constexpr char frame_magic[8] = {'R', 'C', 'S', 'N', 'A', 'P', 'H', '5'};
+constexpr std::size_t user_block_size = 512, checked_from = 24;
+constexpr std::string_view frame_text = "roughcool snapshot: an HDF5 file after this 512-byte user block\n";
 
 // The HDF5 library keeps global state; replicas write their snapshots from several threads, and a build of the
 // library need not be thread-safe, so every use goes through this lock.
@@ -113,27 +124,12 @@ void put_provenance_fields(hid_t file, const std::string& text) {
   }
 }
 
-// CRC-32 of what the file stores: the scalar attributes (in the order of the layout table of docs/snapshots.md),
-// the provenance text, then the arrays. HDF5's own format (the oldest, which every reader reads) checksums none of it.
-std::uint32_t content_crc(const Snapshot& s, double engine_scale) {
-  std::string bytes;
-  const auto add = [&bytes](const void* p, std::size_t n) { bytes.append(static_cast<const char*>(p), n); };
-  const double reals[] = {s.tau, s.T_tr, s.T_rot, s.q, engine_scale, s.box_length, s.phi};
-  const std::uint64_t counts[] = {s.N, s.seed, s.stream, s.collisions};
-  add(reals, sizeof reals);
-  add(counts, sizeof counts);
-  add(s.provenance.data(), s.provenance.size());
-  add(s.v.data(), 8 * s.v.size());
-  add(s.w.data(), 8 * s.w.size());
-  add(s.r.data(), 8 * s.r.size());
-  add(s.id.data(), 8 * s.id.size());
-  return detail::crc32(bytes.data(), bytes.size());
-}
-
 std::string build_image(const Snapshot& s) {
   Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "file access list");
   checked(H5Pset_fapl_core(fapl, 1 << 20, 0), "in-memory file", 0);  // built in memory, written atomically after
-  Handle file(H5Fcreate("snapshot.h5", H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "file");
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "file creation list");
+  checked(H5Pset_userblock(fcpl, user_block_size), "user block", 0);
+  Handle file(H5Fcreate("snapshot.h5", H5F_ACC_TRUNC, fcpl, fapl), H5Fclose, "file");
   put_string(file, "format", format_name);
   put_u64(file, "format_version", hdf5_snapshot_version);
   put_u64(file, "N", s.N);
@@ -169,13 +165,26 @@ std::string build_image(const Snapshot& s) {
     Handle d(H5Dcreate2(file, "id", H5T_STD_U64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose, "id");
     checked(H5Dwrite(d, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, stored.id.data()), "id", 0);
   }
-  put_u64(file, "checksum_crc32", content_crc(stored, s.scale));
   put_provenance_fields(file, s.provenance);
   checked(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush", 0);
   const ssize_t n = H5Fget_file_image(file, nullptr, 0);
   if (n <= 0) throw Hdf5Failure("file image");
   std::string image(static_cast<std::size_t>(n), '\0');
   if (H5Fget_file_image(file, image.data(), image.size()) != n) throw Hdf5Failure("file image");
+  // The image may or may not hold the user block: if it begins with the HDF5 signature, it does not.
+  constexpr char hdf5_signature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  if (image.size() >= 8 && std::memcmp(image.data(), hdf5_signature, 8) == 0)
+    image.insert(0, user_block_size, '\0');
+  if (image.size() <= user_block_size || std::memcmp(image.data() + user_block_size, hdf5_signature, 8) != 0)
+    throw Hdf5Failure("file image");
+  std::memcpy(image.data(), frame_magic, 8);
+  std::memcpy(image.data() + checked_from, frame_text.data(), frame_text.size());
+  const std::uint32_t version = hdf5_snapshot_version;
+  const std::uint32_t crc = detail::crc32(image.data() + checked_from, image.size() - checked_from);
+  const std::uint64_t size = image.size();
+  std::memcpy(image.data() + 8, &version, 4);
+  std::memcpy(image.data() + 12, &crc, 4);
+  std::memcpy(image.data() + 16, &size, 8);
   return image;
 }
 
@@ -252,7 +261,6 @@ Snapshot parse_image(const std::string& path, const std::string& bytes) {
   s.collisions = get_u64(file, "collisions");
   s.provenance = get_string(file, "provenance");
   s.scale = 1.0;
-  const double engine_scale = get_double(file, "engine_scale");
   s.v = get_array<double>(file, "velocity", s.N, 3, H5T_NATIVE_DOUBLE);
   s.w = get_array<double>(file, "angular_velocity", s.N, 3, H5T_NATIVE_DOUBLE);
   s.id = get_array<std::uint64_t>(file, "id", s.N, 0, H5T_NATIVE_UINT64);
@@ -262,7 +270,6 @@ Snapshot parse_image(const std::string& path, const std::string& bytes) {
     s.phi = get_double(file, "phi");
     if (!(s.box_length > 0.0) || !std::isfinite(s.box_length)) throw bad("corrupt (box_length)");
   }
-  if (content_crc(s, engine_scale) != get_u64(file, "checksum_crc32")) throw bad("corrupt (checksum mismatch)");
   return s;
 }
 
@@ -270,12 +277,24 @@ Snapshot parse_image(const std::string& path, const std::string& bytes) {
 
 namespace detail {
 
-bool is_hdf5_image(std::string_view bytes) {
-  return bytes.size() >= 8 && std::memcmp(bytes.data(), hdf5_signature, 8) == 0;
+bool is_hdf5_snapshot(std::string_view bytes) {
+  return bytes.size() >= 8 && std::memcmp(bytes.data(), frame_magic, 8) == 0;
 }
 
 Snapshot read_snapshot_hdf5_image(const std::string& path, const std::string& bytes) {
-  if (!is_hdf5_image(bytes)) throw InputError(fmt::format("snapshot '{}' is not an HDF5 file", path));
+  const auto bad = [&](const std::string& why) { return InputError(fmt::format("snapshot '{}' is {}", path, why)); };
+  if (!is_hdf5_snapshot(bytes)) throw bad("not a roughcool snapshot");
+  if (bytes.size() < checked_from) throw bad("truncated");
+  std::uint32_t version = 0, crc = 0;
+  std::uint64_t size = 0;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  std::memcpy(&crc, bytes.data() + 12, 4);
+  std::memcpy(&size, bytes.data() + 16, 8);
+  if (version != hdf5_snapshot_version) throw bad(fmt::format("of an unknown format version ({})", version));
+  if (size != bytes.size() || size <= user_block_size)
+    throw bad(fmt::format("truncated or corrupt ({} bytes, its header says {})", bytes.size(), size));
+  if (detail::crc32(bytes.data() + checked_from, bytes.size() - checked_from) != crc)
+    throw bad("corrupt (checksum mismatch)");
   const std::lock_guard<std::mutex> lock(hdf5_lock());
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // failures become one message of ours, not an HDF5 error trace
   try {

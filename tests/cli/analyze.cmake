@@ -1,7 +1,8 @@
 # CLI tests of `roughcool analyze`. Included from tests/CMakeLists.txt it registers the tests; run as
 # cmake -DEXE=... -DWORK=... -DDOC=docs/snapshots.md [-DPYTHON=...] -P analyze.cmake it is the scripted test: a short
 # sim and dsmc run analysed end to end, truncated, foreign and mismatched snapshots (one line, exit 2), and the
-# h5py example of docs/snapshots.md on a real snapshot (when a Python with h5py is installed).
+# h5py example of docs/snapshots.md on a real snapshot and a snapshot changed by h5py (when a Python with h5py is
+# installed).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   roughcool_cli_test(analyze_grid_below_range 2 "--grid: grid = 1 is out of range: allowed an integer in \\[2, 100\\]"
                      analyze --grid 1 missing.h5)
@@ -109,4 +110,17 @@ execute_process(COMMAND ${PYTHON} ${WORK}/show_snapshot.py ${s4} RESULT_VARIABLE
 if(NOT rc EQUAL 0 OR NOT out MATCHES "N = 500, tau = 4, phi = 0.101" OR NOT out MATCHES "eps = 0.9"
    OR NOT out MATCHES "T_tr from the velocities = [0-9.]+ \\(attribute [0-9.]+\\)")
   message(FATAL_ERROR "the h5py example failed (${rc}): ${out} ${err}")
+endif()
+
+# A snapshot changed in place by h5py (mode "r+": a value of an array rewritten) no longer matches its checksum.
+execute_process(COMMAND ${PYTHON} -c
+  "import h5py, shutil, sys\nshutil.copy(sys.argv[1], sys.argv[2])\nwith h5py.File(sys.argv[2], 'r+') as f:\n    f['velocity'][0, 0] = 0.0"
+  ${s4} ${WORK}/changed_by_h5py.h5 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "h5py could not change the snapshot (${rc}): ${err}")
+endif()
+run_bad("a snapshot changed by h5py r+" ${WORK}/changed_by_h5py.h5)
+execute_process(COMMAND ${EXE} analyze ${WORK}/changed_by_h5py.h5 ERROR_VARIABLE err)
+if(NOT err MATCHES "changed_by_h5py.h5' is corrupt \\(checksum mismatch\\)")
+  message(FATAL_ERROR "the snapshot changed by h5py is not refused for its checksum: '${err}'")
 endif()

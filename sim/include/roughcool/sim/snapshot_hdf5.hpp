@@ -2,8 +2,9 @@
 // Snapshots in HDF5 (docs/snapshots.md): what the run protocol writes. One file per snapshot, readable by any HDF5
 // tool (h5py, h5dump):
 //
+//   user block          512 bytes: magic "RCSNAPH5", version, CRC-32 and size of the file (HDF5 readers skip it)
 //   /                   attributes: format = "roughcool snapshot", format_version = 3, N, tau, T_tr, T_rot, q,
-//                       engine_scale, seed, stream, collisions, provenance (the "key: value" text), checksum_crc32;
+//                       engine_scale, seed, stream, collisions, provenance (the "key: value" text);
 //                       with positions also box_length and phi
 //   /velocity           float64 [N][3], physical units sqrt(T_tr(0)/m)
 //   /angular_velocity   float64 [N][3], physical units sqrt(T_tr(0)/m)/a
@@ -32,9 +33,10 @@ void write_snapshot_hdf5(const std::string& path, const Snapshot& s);
 Snapshot read_snapshot_hdf5(const std::string& path);
 
 namespace detail {
-/// True if `bytes` starts with the 8-byte HDF5 signature (the superblock at offset 0, as this library writes it).
-bool is_hdf5_image(std::string_view bytes);
-/// Reads the HDF5 snapshot held in `bytes` (the content of the file `path`, named in messages).
+/// True if `bytes` starts with the magic of the user block of an HDF5 snapshot ("RCSNAPH5").
+bool is_hdf5_snapshot(std::string_view bytes);
+/// Reads the HDF5 snapshot held in `bytes` (the content of the file `path`, named in messages); its size and checksum
+/// are checked before the HDF5 library reads it.
 Snapshot read_snapshot_hdf5_image(const std::string& path, const std::string& bytes);
 }  // namespace detail
 
