@@ -6,6 +6,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <regex>
+#include <string_view>
 #include <cstdint>
 #include <map>
 
@@ -32,7 +35,7 @@ void MaterialOptions::add_to(CLI::App& cmd, unsigned fields) {
                    "-1 = no floor")
         ->capture_default_str();
   if (fields & material_q)
-    cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in (0, 2/3]; 0.4 = homogeneous spheres")
+    cmd.add_option("--q", m.q, "reduced moment of inertia q = 4I/(m a^2), in [1e-12, 2/3]; 0.4 = homogeneous spheres")
         ->capture_default_str();
 }
 
@@ -130,6 +133,35 @@ void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* a
     if (empty_item)
       throw InputError(fmt::format("{}: an empty item in the list '{}' is not allowed (it is not zero); expected: {}",
                                    flag, value, opt->get_description()));
+  }
+}
+
+namespace {
+
+// "-0", "-0.0", "-.0e5": a zero written with a sign.
+bool negative_zero(std::string_view t) {
+  static const std::regex zero(R"(-(0+\.?0*|\.0+)([eE][+-]?[0-9]+)?)");
+  return std::regex_match(t.begin(), t.end(), zero);
+}
+
+}  // namespace
+
+void normalize_negative_zero(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const std::size_t eq = arg.rfind("--", 0) == 0 ? arg.find('=') : std::string::npos;
+    const std::size_t from = eq == std::string::npos ? 0 : eq + 1;
+    std::string out = arg.substr(0, from);
+    std::size_t start = from;
+    while (true) {  // every comma-separated item
+      const std::size_t end = std::min(arg.find(',', start), arg.size());
+      const std::string_view item(arg.data() + start, end - start);
+      out += negative_zero(item) ? std::string_view("0") : item;
+      if (end == arg.size()) break;
+      out += ',';
+      start = end + 1;
+    }
+    if (out.size() < arg.size()) std::memcpy(argv[i], out.c_str(), out.size() + 1);  // only ever shorter
   }
 }
 

@@ -85,6 +85,9 @@ void refuse_empty_values(CLI::App& app);
 /// Refuses an empty item in a comma-separated list ("0.1,,0.2" or a trailing comma), which the parser would drop
 /// silently; throws InputError naming the option. Runs on the raw arguments, before parsing.
 void refuse_empty_list_items(const CLI::App& app, int argc, const char* const* argv);
+/// Rewrites every value written as a zero with a sign ("-0", "-0.0", an item of a list) as "0", in place, before
+/// parsing: -0 is 0, and its sign would otherwise reach the theory (1/mu = -inf) and the provenance.
+void normalize_negative_zero(int argc, char** argv);
 /// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
 /// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
 std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);

@@ -35,7 +35,8 @@ struct DsmcResult {
 DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   DsmcArgs o = args;
   complete_and_validate(o);
-  sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
+  sim::RunDirectory out_dir = open_run_directory(o.run.dir, o.force ? sim::DirectoryUse::replace
+                                                                    : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);

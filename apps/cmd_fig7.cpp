@@ -26,7 +26,12 @@ TableResult run_fig7(const Fig7Args& a) {
   Material m = a.material.m;
   for (double mu : a.mus) {
     m.mu = mu;
-    validate(m);
+    try {
+      validate(m);
+    } catch (const InvalidParameter& e) {
+      if (e.name() != "mu") throw;
+      throw InvalidParameter("mu-list", "values in [0, inf]", mu);  // a list item: its flag is --mu-list
+    }
     const auto r = cool(m, 1.0, 0.0, taus, o);
     for (const auto& p : r.points) result.table.rows.push_back({mu, p.tau, p.T, p.R});
   }

@@ -38,10 +38,15 @@ struct RatesResult {
 
 RatesResult run_rates(const RatesArgs& a) {
   const Material m = a.material.get();
-  require_range("T", a.T, 0.0, 1e300, "(0, inf)");
-  if (!(a.T > 0.0)) throw InvalidParameter("T", "(0, inf)", a.T);
-  require_range("R", a.R, 0.0, 1e300, "[0, inf)");
   const RateMethod method = a.method;
+  // The state's range is the library's (validate_state), for every method; the quadrature takes R only through
+  // R/(qT), so it answers up to R = 1e300.
+  if (method == RateMethod::quadrature) {
+    validate_state(a.T, 0.0);
+    require_range("R", a.R, 0.0, 1e300, "[0, 1e300] (quadrature: R enters only through R/(qT))");
+  } else {
+    validate_state(a.T, a.R);
+  }
   require_range("kappa", a.kappa, 0.0, 1e300, "[0, inf)");
   if (a.kappa > 0.0 && method != RateMethod::montecarlo)
     throw InvalidParameter("kappa", "0 unless --method montecarlo (cohesion has no closed form)", a.kappa);

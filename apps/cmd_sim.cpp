@@ -93,9 +93,9 @@ struct SimResult {
 SimResult run_sim(const SimArgs& args) {
   SimArgs o = args;
   complete_and_validate(o);
-  sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
-                                       : o.force    ? sim::DirectoryUse::replace
-                                                    : sim::DirectoryUse::fresh);
+  sim::RunDirectory out_dir = open_run_directory(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
+                                                            : o.force    ? sim::DirectoryUse::replace
+                                                                         : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
   Provenance meta = sim::run_provenance(o.p, o.run);

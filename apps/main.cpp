@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   try {
     app::require_known_command(app, argc, argv);
     app::refuse_empty_list_items(app, argc, argv);
+    app::normalize_negative_zero(argc, argv);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -47,6 +47,10 @@ void complete_and_validate(EngineArgs& o) {
 }
 
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
+/// The guard of a run's output directory (sim::RunDirectory); a directory in use by another run is refused with the
+/// options that resolve it.
+sim::RunDirectory open_run_directory(const std::string& dir, sim::DirectoryUse use);
+
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);
 
 }  // namespace roughcool::app

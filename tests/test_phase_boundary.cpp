@@ -206,7 +206,7 @@ TEST_CASE("Bad input is rejected with InvalidParameter") {
 #include "roughcool/theory/random.hpp"
 
 TEST_CASE("Random materials, extremes included: the zero count flips from 0 to 2 across mu1") {
-  // Deterministic sample (seed 7) over eps near 0 and 1, beta0 near -1 and = 1, q in (0, 2/3], mu1 and the
+  // Deterministic sample (seed 7) over eps near 0 and 1, beta0 near -1 and = 1, q in [1e-3, 2/3], mu1 and the
   // phase from the library; the check is that the phase changes exactly at the returned mu1 (within 1e-8
   // relative, or a quarter of the gap to mu2 when that is smaller).
   RandomStream r(7, 0);

@@ -59,7 +59,7 @@ TEST_CASE("simulation: elastic smooth spheres conserve energy and momentum over 
     ++done;
   }
   CHECK(done > 10);
-  // Round-off of 1e6 collisions at ~1e-16 each random-walks to ~1e-13; the issue's bound is 1e-10.
+  // Round-off of 1e6 collisions at ~1e-16 each random-walks to ~1e-13; the bound checked is 1e-10.
   CHECK(std::abs(s.energy() - E0) / E0 < 1e-10);
   // Momentum: started at 0 to rounding; relative to sqrt(N * 2E) (the size of a single-particle momentum sum).
   CHECK(s.momentum().norm() / std::sqrt(1000 * 2 * E0) < 1e-12);

@@ -56,7 +56,7 @@ Report::Report(ReportConfig config) : c_(std::move(config)) {
   sim::validate(simulation_params(c_));
   sim::validate(simulation_options(c_));
   sim::validate_replicas(c_.replicas, c_.threads);
-  sim::check_run_cost(c_.N, c_.material.eps, c_.tau_max, c_.replicas);
+  sim::check_run_cost(c_.N, c_.material.eps, c_.tau_max, c_.replicas, simulation_params(c_).equilibration);
   if (c_.dsmc_N > 0) try {
       sim::validate(dsmc_params(c_));
       sim::check_run_cost(c_.dsmc_N, c_.material.eps, c_.tau_max, c_.replicas);

@@ -84,11 +84,17 @@ double haff_collisions_per_particle(double eps, double tau_max) {
   return g * tau_max < 1e-8 ? 0.75 * tau_max : 0.75 * std::log1p(g * tau_max) / g;
 }
 
-void check_run_cost(std::size_t N, double eps, double tau_max, int replicas) {
+void check_run_cost(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle) {
   const double particles = static_cast<double>(N) * replicas;
-  if (particles * haff_collisions_per_particle(eps, tau_max) <= max_run_collisions) return;
+  if (particles * (setup_per_particle + haff_collisions_per_particle(eps, tau_max)) <= max_run_collisions) return;
+  if (particles * setup_per_particle > max_run_collisions / 2)
+    throw InvalidParameter("equilibration",
+                           fmt::format("[0, {:.3g}] collisions per particle for {} particles x {} replicas (about {:g} "
+                                       "collisions at most, half of them for the equilibration)",
+                                       max_run_collisions / 2 / particles, N, replicas, max_run_collisions),
+                           setup_per_particle);
   // The longest tau_max within the budget: invert (3/4) ln(1 + g tau)/g = budget per particle.
-  const double per_particle = max_run_collisions / particles, g = (1.0 - eps * eps) / 8.0;
+  const double per_particle = max_run_collisions / particles - setup_per_particle, g = (1.0 - eps * eps) / 8.0;
   const double longest = g * per_particle < 1e-8 ? per_particle / 0.75 : std::expm1(g * per_particle / 0.75) / g;
   throw InvalidParameter("tau-max",
                          fmt::format("(0, {:.3g}] for {} particles x {} replicas at eps = {} (about {:g} collisions "
@@ -226,9 +232,15 @@ bool run_file(const fs::directory_entry& e) {
   const bool digits = n.size() == 11 && n.compare(0, 8, "replica_") == 0 &&
                       std::all_of(n.begin() + 8, n.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (digits) return e.is_directory();
-  return n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" ||
-         (n.compare(0, 9, "snapshot_") == 0 && n.size() > 13 &&
-          (n.compare(n.size() - 4, 4, ".bin") == 0 || n.compare(n.size() - 3, 3, ".h5") == 0));  // .bin: older runs
+  // Only files the runs write: a directory or a file of the user's that merely shares a name pattern is not one
+  // (replacing a run must never delete them).
+  if (!e.is_regular_file()) return false;
+  // snapshot_kkk_tau_T.h5 (snapshot_name()), or .bin from older runs.
+  const bool snapshot = n.size() > 17 && n.compare(0, 9, "snapshot_") == 0 &&
+                        std::all_of(n.begin() + 9, n.begin() + 12, [](char c) { return c >= '0' && c <= '9'; }) &&
+                        n.compare(12, 5, "_tau_") == 0 &&
+                        (n.compare(n.size() - 4, 4, ".bin") == 0 || n.compare(n.size() - 3, 3, ".h5") == 0);
+  return snapshot || n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv";
 }
 }  // namespace
 
@@ -245,10 +257,11 @@ RunDirectory::RunDirectory(std::string dir, DirectoryUse use) : dir_(std::move(d
     // Only a run that left a checkpoint can be resumed (DSMC runs leave none).
     const bool resumable = std::any_of(found.begin(), found.end(),
                                        [](const fs::path& f) { return f.filename() == "checkpoint.bin"; });
-    throw InputError(fmt::format("output directory '{}' holds another run's files ({}{}): {}replace its files or "
-                                 "choose another directory",
-                                 dir_, found.front().filename().string(), found.size() > 1 ? ", ..." : "",
-                                 resumable ? "resume that run, " : ""));
+    throw DirectoryInUse(fmt::format("output directory '{}' holds another run's files ({}{}): {}replace its files "
+                                     "or choose another directory",
+                                     dir_, found.front().filename().string(), found.size() > 1 ? ", ..." : "",
+                                     resumable ? "resume that run, " : ""),
+                         resumable);
   }
   for (const auto& f : found) {
     fs::remove_all(f, ec);

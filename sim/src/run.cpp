@@ -172,13 +172,27 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
   validate_replicas(replicas, threads);
   validate(params);
   validate(opts);
-  check_run_cost(params.N, params.material.eps, opts.tau_max, replicas);
+  check_run_cost(params.N, params.material.eps, opts.tau_max, replicas, params.equilibration);
   detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));
+  const auto replica_params = [&params](int k) {
+    Params p = params;
+    p.stream = params.stream + static_cast<std::uint64_t>(k);
+    return p;
+  };
+  // A resume goes ahead only if every replica can resume: one missing or unreadable checkpoint must not leave the
+  // others run on (their checkpoints rewritten) while the run as a whole is refused.
+  if (opts.resume && replicas > 1 && !opts.dir.empty())
+    for (int k = 0; k < replicas; ++k) {
+      const std::filesystem::path dir = std::filesystem::path(opts.dir) / fmt::format("replica_{:03d}", k);
+      std::vector<Row> rows;
+      const Simulation s = decode_checkpoint((dir / "checkpoint.bin").string(), replica_params(k), opts, rows);
+      if (s.tau() > opts.tau_max)
+        throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", s.tau()), opts.tau_max);
+    }
   std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
   std::mutex mtx;
   std::vector<SimRunResult> results = run_on_replicas<SimRunResult>(replicas, threads, [&](int k) {
-    Params p = params;
-    p.stream = params.stream + static_cast<std::uint64_t>(k);
+    const Params p = replica_params(k);
     RunOptions o = opts;
     if (replicas > 1 && !opts.dir.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
     const auto progress_k = [&](double f) {

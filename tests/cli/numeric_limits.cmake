@@ -22,7 +22,17 @@ roughcool_cli_test(cool_smooth_tau_max_1e300_underflows_T 2 "^roughcool: error: 
                    cool --model smooth --tau-max 1e300)
 roughcool_cli_test(cool_T0_1e-300_underflows_R 2 "--T0: T0 = 1e-300 is out of range: allowed values for which R stays within \\[1e-307, 1e307\\].*R\\(tau = 0\\.001\\) = exp\\(-[0-9.]+\\)" cool --T0 1e-300)
 roughcool_cli_test(cool_mu_1e-200_underflows_R 2 "--mu: mu = 1e-200 is out of range: allowed values for which R stays.*R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\)" cool --mu 1e-200)
-roughcool_cli_test(cool_q_1e-200_underflows_R 2 "--q: q = 1e-200 is out of range: allowed values for which R stays.*R\\(tau = 1e-07\\) = 0 \\(below 1e-307\\)" cool --q 1e-200)
+# q below 1e-12 is outside the material's range in every command (ratio, mu1, phase, fig5, fig6 ended in exit 1 with
+# "could not bracket the maximum of F" at q = 1e-150 and below; cool and fig7 blamed "alpha = inf").
+roughcool_cli_test(cool_q_1e-200_refused 2 "--q: q = 1e-200 is out of range: allowed \\[1e-12, 2/3\\]" cool --q 1e-200)
+roughcool_cli_test(ratio_q_1e-200_refused 2 "--q: q = 1e-200 is out of range: allowed \\[1e-12, 2/3\\]" ratio --q 1e-200)
+roughcool_cli_test(mu1_q_1e-150_refused 2 "--q: q = 1e-150 is out of range: allowed \\[1e-12, 2/3\\]" mu1 --q 1e-150)
+roughcool_cli_test(fig6_q_1e-320_refused 2 "--q: q = 1e-320 is out of range: allowed \\[1e-12, 2/3\\]" fig6 --q 1e-320)
+roughcool_cli_test(mu1_q_1e-12 0 "\"mu1\":" mu1 --q 1e-12 --json)
+# mu = -0 is 0: "ratio --mu -0" ended in exit 1 ("could not bracket the maximum of F") and "fig5 --mu -0" wrote g = inf.
+roughcool_cli_test(ratio_mu_negative_zero_is_smooth 0 "phase: smooth" ratio --mu -0)
+roughcool_cli_test(fig5_mu_negative_zero_is_zero 0 "g\\(mu=0\\)\n1\\.01,-0\\.0959499" fig5 --mu -0.0 --x-min 1.01 --points 2)
+roughcool_cli_test(fig7_mu_list_negative_zero_item 0 "mu" fig7 --mu-list=0.1,-0 --points 2)
 roughcool_cli_test(cool_R0_1e50_range 2 "R0 = 1e\\+50 is out of range: allowed \\[0, 1e30 T0\\]" cool --R0 1e50)
 roughcool_cli_test(cool_R0_1e30 0 "\n1000000,2\\.6837281385" cool --R0 1e30 --points 5)
 roughcool_cli_test(cool_points_1e8_range 2 "points = 100000000 is out of range: allowed an integer in \\[2, 1000000\\]"

@@ -7,10 +7,13 @@ roughcool_cli_test(rates_quadrature 0 "\"method\":\"quadrature\".*\"error_estima
 roughcool_cli_test(rates_montecarlo 0 "\"seed\":7.*\"std_error\":\\{\"dT_dtau\":" rates --method montecarlo --samples 1000 --seed 7 --json)
 # sqrt(1e-300) a_T = 1e-150 * (-0.199): finite although T^{3/2} underflows
 roughcool_cli_test(rates_tiny_T 0 "\"dlnT_dtau\":-1\\.[0-9]+e-151" rates --T 1e-300 --json)
-roughcool_cli_test(rates_T_zero 2 "T = 0 is out of range: allowed \\(0, inf\\)" rates --T 0)
+# One range for the state, the library's, whatever the value: T = 1e301 said "allowed (0, inf)", T = 1e300 "(0, 1e200]".
+roughcool_cli_test(rates_T_zero 2 "T = 0 is out of range: allowed \\(0, 1e200\\]" rates --T 0)
+roughcool_cli_test(rates_T_1e301_same_range 2 "T = 1e\\+301 is out of range: allowed \\(0, 1e200\\]" rates --T 1e301)
 roughcool_cli_test(rates_T_negative 2 "T = -1 is out of range" rates --T -1)
 roughcool_cli_test(rates_T_nan 2 "T = nan is out of range" rates --T nan)
-roughcool_cli_test(rates_R_negative 2 "R = -0.5 is out of range: allowed \\[0, inf\\)" rates --R -0.5)
+roughcool_cli_test(rates_R_negative 2 "R = -0.5 is out of range: allowed \\[0, 1e200\\]" rates --R -0.5)
+roughcool_cli_test(rates_quadrature_R_range 2 "R = -0.5 is out of range: allowed \\[0, 1e300\\] \\(quadrature" rates --R -0.5 --method quadrature)
 roughcool_cli_test(rates_R_nan 2 "R = nan is out of range" rates --R nan)
 roughcool_cli_test(rates_unknown_method 2 "method = simpson is out of range: allowed closed, quadrature or montecarlo" rates --method simpson)
 roughcool_cli_test(rates_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" rates --eps 1.5)

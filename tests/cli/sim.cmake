@@ -209,12 +209,28 @@ run_bad("resume without a checkpoint" ${common} --tau-max 1 --out ${WORK}/never 
 if(EXISTS ${WORK}/never)
   message(FATAL_ERROR "a failed run left an empty output directory")
 endif()
-# A checkpoint path that is a directory: a new run is refused (another run's name), resuming is refused with one
-# line, and --force replaces it.
+# A checkpoint path that is a directory: a new run and a resume are refused with one line, and --force does not
+# delete it either: a directory is never a run's file, whatever its name (--force deleted a user's directories named
+# checkpoint.bin or timeseries.csv and files such as snapshot_mine.bin).
 file(MAKE_DIRECTORY ${WORK}/ckdir/checkpoint.bin)
+file(WRITE ${WORK}/ckdir/checkpoint.bin/notes.txt "the user's")
 run_bad("checkpoint.bin is a directory" ${common} --tau-max 1 --out ${WORK}/ckdir)
 run_bad("resume from a directory" ${common} --tau-max 1 --out ${WORK}/ckdir --resume)
-run_ok(${common} --tau-max 1 --force --out ${WORK}/ckdir)
-if(IS_DIRECTORY ${WORK}/ckdir/checkpoint.bin OR NOT EXISTS ${WORK}/ckdir/checkpoint.bin)
-  message(FATAL_ERROR "--force did not replace the directory named checkpoint.bin by a checkpoint")
+run_bad("--force into a directory named checkpoint.bin" ${common} --tau-max 1 --force --out ${WORK}/ckdir)
+if(NOT EXISTS ${WORK}/ckdir/checkpoint.bin/notes.txt)
+  message(FATAL_ERROR "--force deleted a directory of the user's named checkpoint.bin")
+endif()
+file(MAKE_DIRECTORY ${WORK}/userfiles/series.csv)
+file(WRITE ${WORK}/userfiles/series.csv/important.txt "the user's")
+file(WRITE ${WORK}/userfiles/snapshot_mine.bin "the user's")
+run_ok(${common} --tau-max 1 --out ${WORK}/userfiles2)
+file(COPY ${WORK}/userfiles2/checkpoint.bin DESTINATION ${WORK}/userfiles)
+run_bad("another run's checkpoint" ${common} --tau-max 1 --out ${WORK}/userfiles)
+execute_process(COMMAND ${EXE} sim ${common} --tau-max 1 --out ${WORK}/userfiles ERROR_VARIABLE err)
+if(NOT err MATCHES "--resume, --force, or another --out")
+  message(FATAL_ERROR "the refusal does not name the options that resolve it: '${err}'")
+endif()
+run_ok(${common} --tau-max 1 --force --out ${WORK}/userfiles)
+if(NOT EXISTS ${WORK}/userfiles/series.csv/important.txt OR NOT EXISTS ${WORK}/userfiles/snapshot_mine.bin)
+  message(FATAL_ERROR "--force deleted files of the user's that only share a run file's name")
 endif()

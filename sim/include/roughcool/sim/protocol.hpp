@@ -62,6 +62,17 @@ enum class DirectoryUse {
 /// run's files: checkpoint.bin, timeseries.csv, series.csv, snapshot_*.h5 (snapshot_*.bin of older runs) or replica_* directories; with
 /// `replace` they are removed first). The caller then creates it. If the run fails (the guard is destroyed
 /// without keep()), a directory that did not exist before and is still empty is removed again.
+/// The InputError of a RunDirectory for a fresh run into a directory that holds another run's files.
+class DirectoryInUse : public InputError {
+ public:
+  DirectoryInUse(const std::string& what, bool resumable) : InputError(what), resumable_(resumable) {}
+  /// The other run left a checkpoint: it can be resumed.
+  bool resumable() const noexcept { return resumable_; }
+
+ private:
+  bool resumable_;
+};
+
 class RunDirectory {
  public:
   RunDirectory(std::string dir, DirectoryUse use);
@@ -148,8 +159,10 @@ inline constexpr double max_run_collisions = 1e13;
 /// a run's work: friction dissipates more, a large initial spin feeds T for a while.
 double haff_collisions_per_particle(double eps, double tau_max);
 /// InvalidParameter naming tau-max, with the longest run that stays within max_run_collisions, when N particles in
-/// each of `replicas` runs would make more collisions than that by the estimate above.
-void check_run_cost(std::size_t N, double eps, double tau_max, int replicas);
+/// each of `replicas` runs would make more collisions than that by the estimate above, after `setup_per_particle`
+/// collisions per particle before tau = 0 (the event-driven equilibration); naming equilibration when that alone
+/// takes more than half the budget.
+void check_run_cost(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle = 0.0);
 /// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
 void validate_replicas(int replicas, int threads);
 

@@ -13,8 +13,11 @@ struct Material {
   double mu = 0.5;          ///< Coulomb friction coefficient, [0, inf]; inf = constant beta0
   double beta0 = 0.5;       ///< tangential restitution of sticking contacts, (-1, 1]
   double beta_min = -1.0;   ///< floor on beta (surface roughness, Fig. 10), [-1, beta0]; -1 = no floor
-  double q = 0.4;           ///< 4 I / (m a^2), (0, 2/3]; 0.4 for homogeneous spheres
+  double q = 0.4;           ///< 4 I / (m a^2), [min_q, 2/3]; 0.4 for homogeneous spheres
 };
+
+/// Smallest q a Material may have (validate()).
+inline constexpr double min_q = 1e-12;
 
 /// Throws InvalidParameter naming the first parameter outside its range.
 void validate(const Material& m);

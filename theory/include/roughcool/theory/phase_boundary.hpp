@@ -32,7 +32,7 @@ struct FoldOptions {
 /// mu1(eps, beta0): global bracket in mu on (0, mu2) of the sign of max_x F (F = (1+y^2) f, whose maximum is
 /// unique, docs/phase.md), then Newton on the extended system f = 0, Phi = 0 in (log alpha, mu).
 /// eps = 1 gives mu1 = mu2 = 0 with alpha = inf. Throws InvalidParameter for eps outside [0, 1],
-/// beta0 outside (-1, 1], q outside (0, 2/3].
+/// beta0 outside (-1, 1], q outside [1e-12, 2/3].
 FoldPoint mu1_fold(double eps, double beta0, double q = 0.4, const FoldOptions& opt = {});
 inline double mu1(double eps, double beta0, double q = 0.4) { return mu1_fold(eps, beta0, q).mu1; }
 
