@@ -116,6 +116,10 @@ void add_derive_options(CLI::App& c, DeriveArgs& a) {
       ->transform(count_in_range("step", 0, compare::derivation_step_count()))
       ->capture_default_str();
   a.output.add_to(c);
+  // derive prints a Markdown table, not CSV: say what --json replaces.
+  c.get_option("--json")->description(
+      "write the steps as one JSON object (parameters, method, version, steps with their formulas, routes, values and "
+      "status) instead of the Markdown table with its provenance comment");
 }
 
 const RegisterCommand reg = command<DeriveArgs, DeriveResult>(

@@ -67,6 +67,17 @@ std::vector<std::pair<Material, double>> allowed_sets() {
   sets.push_back({{0, 1e-12, -0.999999, -1, 1e-12}, 0.3});
   sets.push_back({{1, 1e12, -0.999999, -1, 1e-6}, 1e12});
   sets.push_back({{0.9, 0.15, 0.5, -1, 0.4}, 0.0});  // intermediate phase, R/T = 0
+  // eta0 = 5e-19: the rates are below the rounding of the Monte Carlo energy changes (steps 5, 6), and neighbours.
+  for (const double mu : {0.5, infinity, 1e-8}) sets.push_back({{1, mu, -0.999999, -1, 1e-12}, 0.0});
+  sets.push_back({{1, 0.5, -0.999999, -1, 1e-12}, 1e-9});
+  sets.push_back({{0.999, 0.5, -0.999999, -1, 1e-12}, 0.0});
+  sets.push_back({{1, 0.5, -0.999999, -1, 1e-6}, 1e-9});
+  // Elastic, nearly perfectly rough, tiny q: the ratio relaxes on the time 1/eta0 (steps 19, 21), and neighbours.
+  sets.push_back({{1, 1e12, 1, -1, 1e-6}, 0.0});
+  sets.push_back({{1, infinity, 1, -1, 1e-12}, 0.0});
+  sets.push_back({{1, infinity, 1, -1, 1e-6}, 0.3});
+  sets.push_back({{1, 1e12, 1, -1, 1e-12}, 1e12});
+  sets.push_back({{0.999, infinity, 1, -1, 1e-12}, 0.0});
   std::mt19937_64 rng(20001119);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const auto pick = [&](std::initializer_list<double> specials, double lo, double hi, bool log) {
@@ -169,6 +180,21 @@ TEST_CASE("derivation: the paper's inverted basin sentence is caught, the correc
   const auto rough = compare::check_basin({0.9, 0.5, 0.5, -1, 0.4}, [](double k0, double ku) { return k0 < ku; });
   CHECK(rough.status == compare::StepStatus::not_applicable);
   CHECK(rough.why.find("rough") != std::string::npos);
+}
+
+TEST_CASE("derivation: the sliding branch is compared with Coulomb's law, not only for continuity") {
+  // Just inside the sliding range, |g_n|/|g_t| = |cot gamma0| (1 - 1e-6), Coulomb's law gives
+  // eta = (1+eps)/2 mu |g_n|/|g_t| = eta0 (1 - 1e-6) (Eq. (6)); computed here from the material alone.
+  for (const Material m : {Material{0.9, 0.5, 0.5, -1, 0.4}, Material{0.3, 0.2, -0.4, -1, 0.25},
+                           Material{1.0, 1e-8, 1.0, -1, 2.0 / 3}}) {
+    const auto s = compare::derivation_step(m, 4);
+    const double e0 = m.q * (1 + m.beta0) / (2 * (1 + m.q));
+    REQUIRE(s.status == compare::StepStatus::agrees);
+    CHECK(s.value_b == Approx(e0 * (1 - 1e-6)).epsilon(1e-14));
+    CHECK(s.value_a == Approx(e0 * (1 - 1e-6)).epsilon(1e-12));
+    // A sliding branch off by a factor 2 would be off by 1 relative: far outside the tolerance.
+    CHECK(std::abs(2 * s.value_a - s.value_b) / s.value_b > 1e6 * s.tolerance);
+  }
 }
 
 TEST_CASE("derivation: a step that does not apply says why, and --step numbers are checked") {

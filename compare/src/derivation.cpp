@@ -65,6 +65,14 @@ DerivationStep& compared(DerivationStep& s, std::string a, std::string b, double
   return s;
 }
 
+// A check that was posed but could not be carried out (an integration failing on a well-posed problem): a failure.
+DerivationStep& failed_check(DerivationStep& s, std::string reason) {
+  s.status = StepStatus::disagrees;
+  s.passed = false;
+  s.why = std::move(reason);
+  return s;
+}
+
 DerivationStep& not_applicable(DerivationStep& s, std::string reason) {
   s.status = StepStatus::not_applicable;
   s.passed = true;
@@ -134,11 +142,11 @@ constexpr StepText text_energy{
     "(3)-(7)", "energy change per collision = -(1/4)[(1-eps^2) g_n^2 + q/(1+q)(1-beta^2) g_t^2]",
     "dE = -(m/4) [ (1-eps^2) g_n^2 + q/(1+q) (1-beta^2) |g_t|^2 ]"};
 constexpr StepText text_continuity{
-    "(5)-(7)", "beta is continuous at the sliding/sticking angle gamma0 of Eq. (6)",
+    "(5)-(7)", "beta is continuous at the sliding/sticking angle gamma0 of Eq. (6), the sliding branch is Coulomb's",
     "beta*(gamma) = -1 - (1+q)/q (1+eps) mu cot(gamma)             (5)\n"
     "cot(gamma0) = -q/(1+q) (1+beta0)/(1+eps) / mu                  (6)\n"
     "beta(gamma) = min{ beta0, beta*(gamma) }                       (7)\n"
-    "eta = min{ eta0, (1+eps)/2 mu |g_n|/|g_t| }"};
+    "eta = min{ eta0, (1+eps)/2 mu |g_n|/|g_t| }:  eta = eta0 (1 - h) at |g_n|/|g_t| = |cot gamma0| (1 - h)"};
 
 DerivationStep step_continuity(const Material& m, int number) {
   DerivationStep s = begin(number, text_continuity);
@@ -148,12 +156,16 @@ DerivationStep step_continuity(const Material& m, int number) {
   if (!std::isfinite(c)) return not_applicable(s, "mu so small that |cot gamma0| overflows: every contact slides");
   // The edge is |g_n|/|g_t| = c; on the sliding side eta is proportional to |g_n|/|g_t|, so a relative offset h
   // either side moves eta by at most h relative: a jump would show as O(1).
+  // The sliding branch itself is checked too: there eta = (1+eps)/2 mu |g_n|/|g_t| = eta0 (1 - h) at the probe,
+  // since |cot gamma0| = 2 eta0/((1+eps) mu) (Eq. (6)); a factor wrong in that branch would show as O(1).
   const CollisionRule rule(m);
-  const double h = 1e-6;
+  const double h = 1e-6, e0 = eta0(m);
   const double below = rule.eta(c * (1 - h), 1.0), above = rule.eta(c * (1 + h), 1.0);
-  return compared(s, "eta of the rule at |g_n|/|g_t| = |cot gamma0| (1 - 1e-6)",
-                  "eta at |cot gamma0| (1 + 1e-6) (sticks: eta0)", below, above, rel(below, above), 2e-6,
-                  "on the sliding side eta moves by the relative offset 1e-6 of the angle; a jump would be O(1)");
+  const double sliding = e0 * (1 - h);
+  const double d = std::max(rel(below, sliding), rel(above, e0));
+  return compared(s, "eta of the rule at |g_n|/|g_t| = |cot gamma0| (1 - 1e-6) (slides)",
+                  "eta0 (1 - 1e-6), the sliding branch (1+eps)/2 mu |g_n|/|g_t| there", below, sliding, d, 1e-12,
+                  "rounding; also eta = eta0 at |cot gamma0| (1 + 1e-6) (sticks), so eta is continuous at the edge");
 }
 
 // ---- 2. The Gaussian average ------------------------------------------------------------------------------------
@@ -162,13 +174,13 @@ constexpr StepText text_mc_trans{
     "(16), (32)-(38)",
     "the Gaussian average of the raw rule equals the appendix integral over the impact angle (dT/dtau)",
     "(1/nu) dT_tr/dt = (sqrt(pi)/4) E[ max(0, -g_n) dE_tr ]   over Maxwellians at T_tr, T_rot\n"
-    "= -2 T_tr^{3/2} (1+alpha)^2 Int_{pi/2}^{pi} dgamma sin(g) cos(g)/(1 + alpha cos^2 g)^3\n"
-    "    x ( 2 eta [eta - 1/(1+alpha)] sin^2 g - (1-eps^2)/2 cos^2 g ),   alpha = T_rot/(q T_tr)"};
+    "= -2 T_tr^{3/2} (1+alpha)^2 Int_{pi/2}^{pi} dgam sin(gam) cos(gam)/(1 + alpha cos^2 gam)^3\n"
+    "    x ( 2 eta [eta - 1/(1+alpha)] sin^2 gam - (1-eps^2)/2 cos^2 gam ),   alpha = T_rot/(q T_tr)"};
 constexpr StepText text_mc_rot{
     "(17), (32)-(38)", "the same for the rotational rate dR/dtau",
     "(1/nu) dT_rot/dt = (sqrt(pi)/4) E[ max(0, -g_n) dE_rot ]\n"
-    "= -2 T_tr^{3/2} (1+alpha)^2 Int dgamma sin(g) cos(g)/(1 + alpha cos^2 g)^3 "
-    "x 2 eta [eta/q - alpha/(1+alpha)] sin^2 g"};
+    "= -2 T_tr^{3/2} (1+alpha)^2 Int dgam sin(gam) cos(gam)/(1 + alpha cos^2 gam)^3 "
+    "x 2 eta [eta/q - alpha/(1+alpha)] sin^2 gam"};
 
 struct GaussianAverage {
   MonteCarloRates mc;
@@ -182,14 +194,36 @@ GaussianAverage gaussian_average(const Material& m, const DerivationOptions& o) 
   return {hcs_rates_montecarlo(m, 1.0, o.ratio, mo), hcs_reduced_rates_quadrature(m, o.ratio / m.q)};
 }
 
-DerivationStep step_mc(const GaussianAverage& g, const DerivationOptions& o, int number, bool rotation) {
+// A bound on the rounding error of the Monte Carlo mean, in reduced units (T = 1). Each sample adds
+// |g_n| dE, and dE is a sum of products whose terms are far larger than dE itself when they cancel: at eps = 1
+// the normal parts -(1+eps)/2 g_n^2 and (1+eps)^2/4 g_n^2 of dE_tr cancel exactly, leaving the O(eta0) tangential
+// part, which at eta0 = 5e-19 is below the rounding of g_n^2. Such an error is not random (a sample whose signal is
+// below half an ulp of g_n^2 gives exactly 0), so it is not in the standard error and does not average out: it
+// biases the mean by up to a few ulps of the terms. Per sample |error| <= 4 u |g_n| (|dv| |v12| + |dv|^2) with
+// |dv| <= |g_n| + eta0 |g_t| (plus u |g_n| |g_t| from the spin part of g_n), and the Gaussian moments
+// (g_n ~ N(0, 2), g_t and v12_t ~ N(0, 2(1+alpha)) and N(0, 2) per tangential component, c = sqrt(pi)/8) give
+//   c E[...] <= 3 + s + 3 eta0 s + eta0^2 s^2,   s = sqrt(1+alpha)      (translation)
+//   c E[...] <= eta0 sqrt(alpha (1+alpha)) + eta0^2 (1+alpha)/q         (rotation: dE_rot = I (dw.w12 + |dw|^2)).
+// Twice that, times 4 u, is the bound used; at the paper's materials it is 1e-15 against standard errors of 1e-4.
+double montecarlo_rounding_bound(const Material& m, double alpha, bool rotation) {
+  const double u = std::numeric_limits<double>::epsilon() / 2, e = eta0(m), s = std::sqrt(1 + alpha);
+  const double moments = rotation ? e * std::sqrt(alpha * (1 + alpha)) + e * e * (1 + alpha) / m.q
+                                  : 3 + s + 3 * e * s + e * e * s * s;
+  return 8 * u * moments;
+}
+
+DerivationStep step_mc(const Material& m, const GaussianAverage& g, const DerivationOptions& o, int number,
+                       bool rotation) {
   DerivationStep s = begin(number, rotation ? text_mc_rot : text_mc_trans);
   const double a = rotation ? g.mc.reduced.rot : g.mc.reduced.trans;
   const double b = rotation ? g.qd.reduced.rot : g.qd.reduced.trans;
   const double se = rotation ? g.mc.reduced_se.rot : g.mc.reduced_se.trans;
+  const double floor = montecarlo_rounding_bound(m, o.ratio / m.q, rotation);
   return compared(s, fmt::format("Monte Carlo, raw rule, {:.0e} pairs at R/T = {}", double(o.samples), o.ratio),
-                  "adaptive quadrature of the impact-angle integral", a, b, z_score(a, b, se), 5.0,
-                  "5 standard errors of the Monte Carlo estimate (false alarm 6e-7; the seed is fixed)",
+                  "adaptive quadrature of the impact-angle integral", a, b, z_score(a, b, se + floor), 5.0,
+                  fmt::format("5 standard errors of the Monte Carlo estimate (false alarm 6e-7; the seed is fixed), "
+                              "each widened by the bound {:.1e} on the rounding of the energy changes",
+                              floor),
                   Discrepancy::sigma);
 }
 
@@ -246,9 +280,9 @@ DerivationStep step_closed_form(const Material& m, const DerivationOptions& o, i
 
 constexpr StepText text_printed{
     "(18)", "Eq. (18) as printed (cos gamma0 in the arctan denominators) equals the closed form",
-    "a_T = -{ (1-eps^2)/4 - eta_c^2 (1+alpha)/(1 + alpha cos^2 g0)\n"
-    "         + eta_c/2 [ sin g0/(1 + alpha cos^2 g0) + arctan(sqrt(1+alpha) cot g0)/(sqrt(1+alpha) cos g0) ] }\n"
-    "a_R = eta_c/(2q) { 2 eta_c (1+alpha)/(1 + alpha cos^2 g0) - q alpha [ same bracket ] }\n"
+    "a_T = -{ (1-eps^2)/4 - eta_c^2 (1+alpha)/(1 + alpha cos^2 gamma0)\n"
+    "         + eta_c/2 [ sin gamma0/(1 + alpha cos^2 gamma0) + arctan(sqrt(1+alpha) cot gamma0)/(sqrt(1+alpha) cos gamma0) ] }\n"
+    "a_R = eta_c/(2q) { 2 eta_c (1+alpha)/(1 + alpha cos^2 gamma0) - q alpha [ same bracket ] }\n"
     "eta_c = eta0 sin(gamma0)"};
 
 }  // namespace
@@ -256,8 +290,9 @@ constexpr StepText text_printed{
 DerivationStep check_printed_eq18(const Material& m, double alpha, const RatesFormula& candidate) {
   DerivationStep s = begin(0, text_printed);
   const double c = abs_cot_gamma0(m);
-  // The printed form cancels as gamma0 -> pi/2 (arctan(y)/(y cos gamma0) is 0/0) and gamma0 -> pi (terms of size
-  // 1 cancel to O(delta)); with large alpha the products 1 + alpha cos^2 gamma0 lose digits too.
+  // The printed form cancels as gamma0 -> pi/2 (its arctan(sqrt(1+alpha) cot gamma0)/(sqrt(1+alpha) cos gamma0) is
+  // 0/0, tending to 1/sin gamma0 -> 1) and gamma0 -> pi (terms of size 1 cancel to O(delta)); with large alpha the
+  // products 1 + alpha cos^2 gamma0 lose digits too.
   if (!(c >= 1e-3 && c <= 1e3))
     return not_applicable(s, fmt::format("|cot gamma0| = {:.3g} is outside [1e-3, 1e3], where the printed form "
                                          "cancels to fewer digits than the tolerance (docs/theory.md)", c));
@@ -377,8 +412,8 @@ DerivationStep step_eq22(const Material& m, int number) {
 constexpr StepText text_f_from_rates{
     "(23)", "f(x) of Eq. (23) is the flow of k = R/T: f = 2 (k a_T - a_R)/k",
     "dk/dtau = T^{1/2} (a_R - k a_T) = -(k/2) T^{1/2} f(x),   x = sqrt(1 + k/q)\n"
-    "f(x) = 2 eta0^2 x^2/(1 + x^2 cot^2 g0) (1 - 1/(q^2 (x^2-1)))\n"
-    "     + eta0 (1-q)/q (1/(1 + x^2 cot^2 g0) + arctan(x cot g0)/(x cot g0)) - (1-eps^2)/2     (23)"};
+    "f(x) = 2 eta0^2 x^2/(1 + x^2 cot^2 gamma0) (1 - 1/(q^2 (x^2-1)))\n"
+    "     + eta0 (1-q)/q (1/(1 + x^2 cot^2 gamma0) + arctan(x cot gamma0)/(x cot gamma0)) - (1-eps^2)/2     (23)"};
 
 DerivationStep step_f_from_rates(const Material& m, const DerivationOptions& o, int number) {
   DerivationStep s = begin(number, text_f_from_rates);
@@ -411,7 +446,7 @@ DerivationStep step_zero_stationary(const Material& m, const AsymptoticState& st
 
 constexpr StepText text_eq25{
     "(25)", "f -> -inf as x -> 1: alpha f -> -2 eta0^2/(q^2 (1 + cot^2 gamma0))",
-    "alpha = x^2 - 1 -> 0:   f = -2 eta0^2 (1+alpha)/(q^2 alpha (1 + cot^2 g0 (1+alpha))) + O(1)"};
+    "alpha = x^2 - 1 -> 0:   f = -2 eta0^2 (1+alpha)/(q^2 alpha (1 + cot^2 gamma0 (1+alpha))) + O(1)"};
 
 DerivationStep step_eq25(const Material& m, int number) {
   DerivationStep s = begin(number, text_eq25);
@@ -449,15 +484,50 @@ std::vector<double> decades_to(double tau) {
 // Cooling from (T0, R0) = (1, k_start): R/T at the latest time, and whether it had settled a decade earlier.
 struct Relaxation {
   bool settled = false;
-  double tau = 0, k_end = 0, k_before = 0;
-  std::string reason;
+  double tau = 0, k_end = 0, k_before = 0, rtol = 1e-10;
+  std::string reason;  ///< why the relaxation cannot be posed (the step does not apply)
+  std::string failed;  ///< the integration failed on a well-posed problem (the step fails)
 };
+
+// How well double precision fixes a stable ratio k0 of Eq. (18). The flow of ln k is -(1/2) T^{1/2} f, so k0 attracts
+// at the rate (1/2) alpha0 |df/dalpha| (alpha0 = k0/q) per unit of T^{1/2} tau, while f is a sum of terms of size S
+// (those of 2 (k a_T - a_R)/k) that cancel at k0. Rounding of those terms, a few ulps of S, therefore shifts the
+// point where the flow stops by delta = 16 u S/(alpha0 |df/dalpha|) relative. Where that is large the ratio is not
+// determined in double: at eps = 1, beta0 = 1, q = 1e-12, terms of size 2 cancel to a rate of 4e-12 (delta = 1e-3).
+double fixed_point_rounding(const Material& m, double k0) {
+  const double alpha = k0 / m.q;
+  const auto t = hcs_reduced_rate_terms(m, alpha);
+  const double terms = 2 * (k0 * largest_term(t.trans) + largest_term(t.rot)) / k0;
+  const double rate = alpha * std::abs(AsymptoticFunction(m).df_dalpha(alpha));
+  return 8 * std::numeric_limits<double>::epsilon() * terms / rate;
+}
+
+// Ratios whose position double precision fixes to better than this are cooled onto; the integration tolerance is
+// widened to 100 times the rounding shift (at most 1e-7), so that the integrator is not asked for digits the rates
+// do not have and the settled ratio is recognised and followed in closed form.
+constexpr double max_fixed_point_rounding = 1e-9;
 
 Relaxation relax_to(const Material& m, double k0, double k_start) {
   Relaxation r;
   r.tau = latest_time(m, k0);
+  const double delta = fixed_point_rounding(m, k0);
+  if (!(delta <= max_fixed_point_rounding)) {
+    r.reason = fmt::format("the terms of Eq. (18) cancel at R/T = {:.6g} to a relaxation rate so small that their "
+                           "rounding alone moves the stable ratio by {:.1e} relative (more than {:.0e}): the ratio is "
+                           "not determined in double precision",
+                           k0, delta, max_fixed_point_rounding);
+    return r;
+  }
+  // Where T hardly cools once the ratio has settled (eps = 1 and little or no sliding: a_T(k0) ~ 0, possibly below
+  // its rounding), cooling to the far times of latest_time() asks for what the rates do not resolve: a ratio
+  // followed in closed form from 1e-7 off k0 carries an a_T error of that order, which over tau = 1e135 sends T out
+  // of range. The ratio needs only its own relaxation time: 400 e-folds of the collision clock sigma = sqrt(T) tau,
+  // at the rate (1/2) alpha0 |df/dalpha| of the flow of ln k, with T = 1/(1 + k0) (energy is conserved there).
+  const double rate = 0.5 * (k0 / m.q) * std::abs(AsymptoticFunction(m).df_dalpha(k0 / m.q));
+  const double relaxed = 400 / rate * std::sqrt(1 + k0);
+  if (std::abs(hcs_reduced_rates(m, k0 / m.q).trans) * relaxed < 1e-2) r.tau = std::min(r.tau, relaxed);
   CoolingOptions co;
-  co.rtol = 1e-10;
+  co.rtol = r.rtol = std::clamp(100 * delta, 1e-10, 1e-7);
   co.method = OdeMethod::cvode_bdf;  // the ratio relaxes fast against the Haff clock at small q: stiff
   co.max_steps = 20000;              // a settled ratio takes a few hundred; keeps the walk within seconds
   try {
@@ -469,7 +539,8 @@ Relaxation relax_to(const Material& m, double k0, double k_start) {
     r.reason = std::string("the cooling curve leaves the range of a double: ") + e.what();
     return r;
   } catch (const SolverFailure& e) {
-    r.reason = std::string("the integrator gave up: ") + e.what();
+    // The problem was posed within what double precision resolves: a failure here is a failure of the check.
+    r.failed = std::string("the integration failed although the ratio is well determined: ") + e.what();
     return r;
   }
   r.settled = rel(r.k_end, r.k_before) <= 1e-8;
@@ -489,10 +560,11 @@ DerivationStep step_flow_end(const Material& m, const AsymptoticState& state, in
   if (state.zeros.empty()) return not_applicable(s, "f has no zero here (smooth phase): see the next step");
   const double k0 = state.zeros.front().k;
   const auto r = relax_to(m, k0, 0.0);
+  if (!r.failed.empty()) return failed_check(s, r.failed);
   if (!r.settled) return not_applicable(s, r.reason);
   return compared(s, fmt::format("R/T at tau = {:.3g} from Eq. (18) (cool)", r.tau), "smallest zero of Eq. (23)",
                   r.k_end, k0, rel(r.k_end, k0), 1e-6,
-                  "R/T has settled to 1e-8 over the last decade; integration to 1e-10");
+                  fmt::format("R/T has settled to 1e-8 over the last decade; integration to {:.0e}", r.rtol));
 }
 
 constexpr StepText text_plateau{
@@ -525,7 +597,7 @@ DerivationStep step_plateau(const Material& m, const AsymptoticState& state, int
   } catch (const InvalidParameter& e) {
     return not_applicable(s, std::string("the plateau is outside the range of a double: ") + e.what());
   } catch (const SolverFailure& e) {
-    return not_applicable(s, std::string("the integrator gave up: ") + e.what());
+    return failed_check(s, std::string("the integration failed: ") + e.what());
   }
 }
 
@@ -539,6 +611,7 @@ DerivationStep step_eq24(const Material& m, int number) {
   inf.mu = infinity;
   const double k24 = closed_form_ratio_mu_inf(inf);
   const auto r = relax_to(inf, k24, 0.0);
+  if (!r.failed.empty()) return failed_check(s, r.failed);
   if (!r.settled) return not_applicable(s, r.reason);
   return compared(s, fmt::format("R/T at tau = {:.3g} from Eq. (18) at mu = inf (cool)", r.tau), "Eq. (24)", r.k_end,
                   k24, rel(r.k_end, k24), 1e-6, "as for the smallest zero");
@@ -547,7 +620,7 @@ DerivationStep step_eq24(const Material& m, int number) {
 constexpr StepText text_eq26{
     "(26)", "lim f(x) as x -> inf is (1+eps)^2 mu^2/2 - (1-eps^2)/2",
     "f(x) = L + a1/x + O(1/x^2)  =>  2 f(2x) - f(x) = L + O(1/x^2)\n"
-    "L = 2 eta0^2/cot^2 g0 - (1-eps^2)/2 = (1+eps)^2 mu^2/2 - (1-eps^2)/2     (26)"};
+    "L = 2 eta0^2/cot^2 gamma0 - (1-eps^2)/2 = (1+eps)^2 mu^2/2 - (1-eps^2)/2     (26)"};
 
 DerivationStep step_eq26(const Material& m, int number) {
   DerivationStep s = begin(number, text_eq26);
@@ -583,7 +656,7 @@ DerivationStep step_mu2(const Material& m, int number) {
 
 constexpr StepText text_fold{
     "mu1 (fold)", "at mu1 f has a double zero: f = 0 and df/dx = 0",
-    "F(y) = (1 + y^2) f,  y = x |cot g0|;   F'(y)/y is decreasing in x, so F has one maximum\n"
+    "F(y) = (1 + y^2) f,  y = x |cot gamma0|;   F'(y)/y is decreasing in x, so F has one maximum\n"
     "mu1: f = 0 and df/dx = 0 at that maximum (Newton on the two equations)"};
 
 DerivationStep step_fold(const Material& m, const FoldPoint* fold, int number) {
@@ -634,6 +707,7 @@ DerivationStep check_basin(const Material& m, const BasinClaim& claim) {
   if (!(2 * ku <= 1e28)) return not_applicable(s, "the larger zero is above 1e28: R(0)/T(0) = 2 k_u is out of range");
   // Below: relaxes onto k_s; above: R/T grows without bound while R levels off.
   const auto low = relax_to(m, ks, 0.5 * ku);
+  if (!low.failed.empty()) return failed_check(s, low.failed);
   if (!low.settled) return not_applicable(s, low.reason);
   const double tau = latest_time(m, 2 * ku);
   CoolingOptions co;
@@ -652,7 +726,7 @@ DerivationStep check_basin(const Material& m, const BasinClaim& claim) {
   } catch (const InvalidParameter& e) {
     return not_applicable(s, std::string("the plateau is outside the range of a double: ") + e.what());
   } catch (const SolverFailure& e) {
-    return not_applicable(s, std::string("the integrator gave up: ") + e.what());
+    return failed_check(s, std::string("the integration failed: ") + e.what());
   }
   const bool survives_low = !(rel(low.k_end, ks) < 1e-6);
   const double right = double(claim(0.5 * ku, ku) == survives_low) + double(claim(2 * ku, ku) == (survives_high > 0));
@@ -713,8 +787,8 @@ constexpr std::array<StepFunction, 25> steps{
       return compared(s, "largest |kinetic energy change - formula| over the energy", "0", r, 0, r, 1e-13, rule_why);
     },
     [](const Context& c, int n) { return step_continuity(c.m, n); },
-    [](const Context& c, int n) { return step_mc(c.gaussian(), c.o, n, false); },
-    [](const Context& c, int n) { return step_mc(c.gaussian(), c.o, n, true); },
+    [](const Context& c, int n) { return step_mc(c.m, c.gaussian(), c.o, n, false); },
+    [](const Context& c, int n) { return step_mc(c.m, c.gaussian(), c.o, n, true); },
     [](const Context&, int n) { return step_carnahan_starling(n, true); },
     [](const Context&, int n) { return step_carnahan_starling(n, false); },
     [](const Context& c, int n) { return step_closed_form(c.m, c.o, n); },

@@ -23,7 +23,7 @@ roughcool_cli_test(derive_conservative_limit_fast 0 "applicable steps agree" der
 roughcool_cli_test(derive_eps1_beta0_1 0 "applicable steps agree" derive --eps 1 --beta0 1)
 roughcool_cli_test(derive_not_applicable_says_why 0 "\\| 4 \\| .* \\| n/a \\| mu = inf: every contact sticks" derive --mu inf)
 # --step K prints one step with its formulas, for a lecture.
-roughcool_cli_test(derive_step_formulas 0 "arctan\\(sqrt\\(1\\+alpha\\) cot g0\\)/\\(sqrt\\(1\\+alpha\\) cos g0\\)" derive --step 10)
+roughcool_cli_test(derive_step_formulas 0 "arctan\\(sqrt\\(1\\+alpha\\) cot gamma0\\)/\\(sqrt\\(1\\+alpha\\) cos gamma0\\)" derive --step 10)
 roughcool_cli_test(derive_step_out_of_range 2 "step = 27 is out of range: allowed an integer in \\[0, 26\\]" derive --step 27)
 roughcool_cli_test(derive_step_negative 2 "step = -1 is out of range" derive --step -1)
 # docs/derivation.md: every `roughcool` command in it is run and every line shown below it must be in its output
@@ -37,3 +37,9 @@ add_test(NAME cli_derivation_doc_rows_generated
 set_tests_properties(cli_derivation_doc_rows_generated PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "rows-current")
 roughcool_cli_test(derive_step_json 0 "\"step\":18,\"equations\":\"\\(25\\)\".*\"formulas\":.*\"unit\":\"relative\".*\"status\":\"agrees\"" derive --step 18 --json)
 roughcool_cli_test(derive_mc_sigma_column 0 "^\\| 5 \\| .* \\| - \\| - \\| [0-9.e+-]+ \\| 5 \\| yes \\|" derive --step 5)
+# eta0 = 5e-19: the rates are below the rounding of the Monte Carlo energy changes, which the check allows for.
+roughcool_cli_test(derive_eta0_below_rounding 0 "applicable steps agree" derive --eps 1 --beta0 -0.999999 --q 1e-12 --ratio 0)
+# Elastic, nearly perfectly rough, q = 1e-6: the ratio relaxes on a time 1/eta0 and is cooled onto within it.
+roughcool_cli_test(derive_elastic_rough_small_q 0 "\\| 19 \\| .* \\| yes \\|" derive --eps 1 --mu 1e12 --beta0 1 --q 1e-6 --ratio 0)
+# q = 1e-12: the stable ratio is not determined in double; the step says so for that reason, not the integrator's.
+roughcool_cli_test(derive_ratio_not_determined 0 "\\| 19 \\| .* \\| n/a \\| the terms of Eq. \\(18\\) cancel" derive --eps 1 --mu inf --beta0 1 --q 1e-12 --ratio 0)
