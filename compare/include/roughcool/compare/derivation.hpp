@@ -4,8 +4,9 @@
 // Eq. (19); the impact-angle integral in closed form, Eqs. (39), (40), (18); the small-mu expansion, Eqs. (20)-(22);
 // the constant-ratio ansatz, Eqs. (23)-(26); mu2, Eq. (27); the fold mu1; the basin of the intermediate phase.
 // `roughcool derive` prints it and docs/derivation.md explains it. A step that cannot be posed at the given material
-// (e.g. the sliding/sticking edge at mu = inf, where nothing slides) is "not applicable" with its reason, never
-// a failure.
+// (e.g. the sliding/sticking edge at mu = inf, where nothing slides, or a stable ratio that double precision does
+// not determine) is "not applicable" with its physical reason, decided before anything is integrated, never a
+// failure; a check that was posed but whose integration fails is a failure.
 #include <cstdint>
 #include <functional>
 #include <limits>
