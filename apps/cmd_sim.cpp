@@ -16,6 +16,7 @@
 #include "series_output.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/shear_instability.hpp"
 
 namespace roughcool::app {
 namespace {
@@ -128,6 +129,7 @@ SimResult run_sim(const SimArgs& args) {
       .set("tau_definition", "tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi/m) a^2 n g(a), g(a) = (1-phi/2)/(1-phi)^3; "
                              "T_tr(0) measured at the switch after equilibration")
       .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
+  record(meta, box_shear_stability(o.p.material, o.p.N, o.p.phi));  // L / L_c of the shear instability
   // At every checkpoint the rows so far are written too, so that a killed run leaves its series up to the last
   // checkpoint on disk (the finished run replaces the file).
   o.run.on_checkpoint = [&meta, &o](const sim::Params& p, const std::vector<sim::Row>& rows) {

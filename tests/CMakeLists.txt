@@ -23,6 +23,7 @@ roughcool_add_test(test_hcs_montecarlo SOURCES test_hcs_montecarlo.cpp LIBS roug
 roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::theory)
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
+roughcool_add_test(test_shear_instability SOURCES test_shear_instability.cpp LIBS roughcool::theory)
 
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)

@@ -46,6 +46,12 @@ TEST_CASE("report: a short Fig. 2 run agrees with the theory at early times and 
   std::stringstream ss;
   ss << in.rdbuf();
   CHECK_THAT(ss.str(), Catch::Contains("# seed: 1") && Catch::Contains("# eps: 0.9") && Catch::Contains("# version:"));
+  CHECK_THAT(ss.str(), Catch::Contains("# box_length: ") && Catch::Contains("# L_over_Lc_start: ") &&
+                          Catch::Contains("# L_over_Lc_hcs: "));
+  std::ifstream md(std::filesystem::path(c.out_dir) / "report.md");
+  std::stringstream ms;
+  ms << md.rdbuf();
+  CHECK_THAT(ms.str(), Catch::Contains("## Shear instability of the box") && Catch::Contains("L/L_c = "));
   std::filesystem::remove_all(c.out_dir);
 }
 

@@ -19,6 +19,7 @@ roughcool_add_library(theory
     src/cooling.cpp
     src/provenance.cpp
     src/output_file.cpp
+    src/shear_instability.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
   PRIVATE_LIBS fmt::fmt GSL::gsl roughcool_sundials_cvode
   EXTRA_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
@@ -13,6 +14,7 @@
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/output_file.hpp"
+#include "roughcool/theory/shear_instability.hpp"
 #include "roughcool/version.hpp"
 
 namespace roughcool::compare {
@@ -172,6 +174,7 @@ Provenance Report::provenance() const {
       .set("dsmc", c.dsmc_N > 0 ? fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation, {} particles x {} "
                                               "replicas, seed {}", c.dsmc_N, c.replicas, c.seed)
                                 : std::string("none (dsmc_N = 0)"));
+  record(p, box_shear_stability(c.material, c.N, c.phi));
   return p;
 }
 
@@ -245,6 +248,15 @@ void Report::write() const {
     if (asym_.zeros.empty()) md += " none (R/T grows without bound: rotational energy survives).";
     for (const auto& z : asym_.zeros) md += fmt::format(" {:.6g} ({})", z.k, to_string(z.stability));
     md += "\n\n";
+  }
+  {
+    const BoxShearStability b = box_shear_stability(m, c_.N, c_.phi);
+    const auto ratio = [](const std::optional<double>& x) { return x ? fmt::format("{:.3g}", *x) : std::string("-"); };
+    md += fmt::format("## Shear instability of the box\n\nBox side L = {:.4g} diameters; L/L_c = {} at the start of "
+                      "cooling (T_rot = 0), {} at the stationary ratio of the theory. Above 1 a shear (vortex) mode "
+                      "of the box grows and the state goes inhomogeneous, which the homogeneous theory does not "
+                      "describe ({}).\n\n",
+                      b.L, ratio(b.L_over_Lc_start), ratio(b.L_over_Lc_hcs), b.method);
   }
   md += fmt::format("## Cooling: theory against simulation\n\n{} collisions in {:.1f} s ({:.3g} collisions/s).\n\n",
                     collisions_, sim_seconds_, sim_seconds_ > 0 ? collisions_ / sim_seconds_ : 0.0);

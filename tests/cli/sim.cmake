@@ -15,3 +15,16 @@ roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim
 # A run whose work has no practical end is refused up front with the longest run within the budget: elastic spheres
 # do not cool, so the collisions grow in proportion to tau (1e18 ran for minutes).
 roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas at eps = 1" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)
+# The shear-instability length in the metadata (docs/theory.md Sec. 5, docs/sim.md): the Fig. 2 scene at the default
+# phi = 0.101 and smooth eps = 0.9 spheres in the same box, as the docs print them.
+foreach(check "start 1\\.7458" "hcs 1\\.4143")
+  string(REPLACE " " ";" parts "${check}")
+  list(GET parts 0 which)
+  list(GET parts 1 value)
+  roughcool_cli_file_test(sim_L_over_Lc_${which} ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_${which}/timeseries.csv
+                          "^# L_over_Lc_${which}: ${value}" sim --N 3250 --tau-max 0.01 --force
+                          --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_${which})
+endforeach()
+roughcool_cli_file_test(sim_L_over_Lc_smooth ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth/timeseries.csv
+                        "^# L_over_Lc_start: 0\\.909" sim --N 3250 --mu 0 --tau-max 0.01 --force
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth)
