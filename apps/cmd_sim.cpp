@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +15,9 @@
 #include "command_registry.hpp"
 #include "output.hpp"
 #include "series_output.hpp"
+#include "roughcool/compare/analyze.hpp"
 #include "roughcool/sim/run.hpp"
+#include "roughcool/sim/snapshot.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/shear_instability.hpp"
 
@@ -172,6 +175,40 @@ SimResult run_sim(const SimArgs& args) {
   return {results, meta, collapse, collapse_message};
 }
 
+// T about the local flow at every snapshot of the run directory, coarse-grained as `roughcool analyze` does it (its
+// default grid): the temperature the homogeneous theory describes, with a shear or vortex flow not counted as heat.
+void write_local_temperature(const Provenance& run_meta, const SimArgs& o) {
+  namespace fs = std::filesystem;
+  const compare::AnalyzeOptions opts;
+  Table t{{"replica", "tau", "T", "T_local", "flow_energy_fraction", "homogeneous"}, {}};
+  for (int k = 0; k < o.replicas; ++k) {
+    const fs::path dir = o.replicas == 1 ? fs::path(o.run.dir) : fs::path(o.run.dir) / fmt::format("replica_{:03d}", k);
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string n = e.path().filename().string();
+      if (n.starts_with("snapshot_") && n.ends_with(".h5")) files.push_back(e.path().string());
+    }
+    std::sort(files.begin(), files.end());  // snapshot_KKK_...: in the order of tau
+    for (const std::string& f : files) {
+      const sim::Snapshot s = sim::read_snapshot(f);
+      const compare::SnapshotAnalysis a = compare::analyze_snapshot(s, opts, f);
+      if (!a.spatial) continue;
+      t.rows.push_back({static_cast<double>(k), s.tau, s.T_tr, s.T_tr * a.spatial->local_temperature_ratio,
+                        a.spatial->flow_energy_fraction, a.spatial->homogeneous ? 1.0 : 0.0});
+    }
+  }
+  if (t.rows.empty()) return;
+  Provenance m = run_meta;
+  m.set("content", "T about the local flow at each snapshot")
+      .set("grid", opts.grid)
+      .set("T_local_definition",
+           fmt::format("T_tr/T_tr(0) about the mean velocity of each of {0}^3 cells (degrees of freedom of the cell "
+                       "means removed), as roughcool analyze --grid {0} (local_temperature_ratio times T)",
+                       opts.grid))
+      .set("homogeneous_definition", "1 if roughcool analyze calls the snapshot homogeneous (docs/analyze.md)");
+  write_table(m, t, false, (fs::path(o.run.dir) / "local_temperature.csv").string());
+}
+
 void write_sim(const SimResult& result, const SimArgs& o) {
   const auto& [results, run_meta, collapse, collapse_message] = result;
   Provenance meta = run_meta;
@@ -201,6 +238,7 @@ void write_sim(const SimResult& result, const SimArgs& o) {
   }
   const Table t = series_table({results.begin(), results.end()}, meta);
   write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
+  write_local_temperature(meta, o);
   if (collapse) std::rethrow_exception(collapse);
 }
 
@@ -237,7 +275,7 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
                 "seconds of wall time between checkpoints (0 = at every synchronisation point)")
       ->capture_default_str();
   CLI::Option* force = add_series_options(*c, {o->run, o->p.seed, o->replicas, o->threads, o->force, o->json},
-                                          "timeseries.csv, checkpoint.bin, snapshots");
+                                          "timeseries.csv, local_temperature.csv, checkpoint.bin, snapshots");
   c->add_flag("--resume", o->run.resume,
               "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run); --tau-max at least that of "
               "the run that wrote it")

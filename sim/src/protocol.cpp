@@ -226,7 +226,7 @@ bool run_file(const fs::directory_entry& e) {
   const bool digits = n.size() == 11 && n.compare(0, 8, "replica_") == 0 &&
                       std::all_of(n.begin() + 8, n.end(), [](char c) { return c >= '0' && c <= '9'; });
   if (digits) return e.is_directory();
-  return n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" ||
+  return n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" || n == "local_temperature.csv" ||
          (n.compare(0, 9, "snapshot_") == 0 && n.size() > 13 &&
           (n.compare(n.size() - 4, 4, ".bin") == 0 || n.compare(n.size() - 3, 3, ".h5") == 0));  // .bin: older runs
 }

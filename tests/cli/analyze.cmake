@@ -124,3 +124,37 @@ execute_process(COMMAND ${EXE} analyze ${WORK}/changed_by_h5py.h5 ERROR_VARIABLE
 if(NOT err MATCHES "changed_by_h5py.h5' is corrupt \\(checksum mismatch\\)")
   message(FATAL_ERROR "the snapshot changed by h5py is not refused for its checksum: '${err}'")
 endif()
+
+# roughcool sim writes T about the local flow at each snapshot (local_temperature.csv); numpy recomputes it from the
+# snapshot's positions and velocities (cells of the 4^3 grid, the degrees of freedom of the cell means removed).
+file(WRITE ${WORK}/local_temperature.py [=[
+import csv, sys
+import h5py
+import numpy as np
+
+rows = [r for r in csv.reader(l for l in open(sys.argv[1]) if not l.startswith("#"))]
+assert rows[0] == ["replica", "tau", "T", "T_local", "flow_energy_fraction", "homogeneous"], rows[0]
+assert [float(r[1]) for r in rows[1:]] == [2.0, 4.0], rows
+with h5py.File(sys.argv[2], "r") as f:
+    r, v, L, T = f["position"][:], f["velocity"][:], f.attrs["box_length"], f.attrs["T_tr"]
+c = v - v.mean(axis=0)
+cell = np.clip(np.floor(r / L * 4).astype(int), 0, 3)
+key = cell[:, 0] + 4 * cell[:, 1] + 16 * cell[:, 2]
+total = (c ** 2).sum()
+between, occupied = 0.0, 0
+for k in np.unique(key):
+    s = c[key == k].sum(axis=0)
+    between += (s ** 2).sum() / (key == k).sum()
+    occupied += 1
+N = len(c)
+T_local = T * ((total - between) / (N - occupied)) / (total / (N - 1))
+got = float(rows[2][3])
+assert abs(got / T_local - 1) < 1e-9, (got, T_local)
+assert float(rows[2][2]) == T, (rows[2][2], T)
+print(f"T_local = {got:.6g} (numpy {T_local:.6g}), T = {T:.6g}")
+]=])
+execute_process(COMMAND ${PYTHON} ${WORK}/local_temperature.py ${WORK}/run/local_temperature.csv ${s4}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "local_temperature.csv does not match T about the local flow of the snapshot (${rc}): ${out} ${err}")
+endif()
