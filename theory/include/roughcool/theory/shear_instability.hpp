@@ -3,7 +3,9 @@
 // transverse velocity mode of the smallest wave number 2 pi / L grows relative to the thermal velocity
 // (Goldhirsch & Zanetti, Phys. Rev. Lett. 70, 1619 (1993); Brey, Ruiz-Montero & Cubero, Europhys. Lett. 48, 359
 // (1999); Garzó, Phys. Rev. E 72, 021106 (2005); for rough spheres Garzó, Santos & Kremer, Phys. Rev. E 97, 052901
-// (2018), with the transport coefficients of Kremer, Santos & Garzó, Phys. Rev. E 90, 022205 (2014)).
+// (2018), who use the transport coefficients of Kremer, Santos & Garzó, Phys. Rev. E 90, 022205 (2014); the
+// rough-sphere shear-stress relaxation rate here is derived in docs/theory.md and checked by Monte Carlo, not taken
+// from those papers).
 //
 // Linearised Navier-Stokes hydrodynamics: a transverse velocity u_perp(k) obeys rho du/dt = -eta k^2 u, while the
 // thermal velocity decays as sqrt(T_tr), d ln sqrt(T_tr)/dt = -zeta/2. The scaled mode u/sqrt(T_tr) grows for
