@@ -240,7 +240,8 @@ bool run_file(const fs::directory_entry& e) {
                         std::all_of(n.begin() + 9, n.begin() + 12, [](char c) { return c >= '0' && c <= '9'; }) &&
                         n.compare(12, 5, "_tau_") == 0 &&
                         (n.compare(n.size() - 4, 4, ".bin") == 0 || n.compare(n.size() - 3, 3, ".h5") == 0);
-  return snapshot || n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv";
+  return snapshot || n == "checkpoint.bin" || n == "timeseries.csv" || n == "series.csv" ||
+         n == "local_temperature.csv";
 }
 }  // namespace
 
