@@ -15,6 +15,7 @@ add_executable(roughcool
   cmd_fig6.cpp
   cmd_sim.cpp
   cmd_dsmc.cpp
+  cmd_tail.cpp
   help_markdown.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)

@@ -20,6 +20,7 @@ roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::the
 roughcool_add_test(test_hcs_quadrature SOURCES test_hcs_quadrature.cpp LIBS roughcool::theory)
 roughcool_add_test(test_hcs_rates SOURCES test_hcs_rates.cpp LIBS roughcool::theory)
 roughcool_add_test(test_hcs_montecarlo SOURCES test_hcs_montecarlo.cpp LIBS roughcool::theory)
+roughcool_add_test(test_tagged_spinner SOURCES test_tagged_spinner.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::theory)
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
@@ -59,7 +60,7 @@ function(roughcool_cli_file_test name file pattern)
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
 # One file per command (and output.cmake: where any command's output goes).
-foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits output)
+foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc tail numeric_limits output)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cli/${command}.cmake)
 endforeach()
 

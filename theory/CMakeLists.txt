@@ -11,6 +11,7 @@ roughcool_add_library(theory
     src/hcs_rates.cpp
     src/hcs_quadrature.cpp
     src/hcs_montecarlo.cpp
+    src/tagged_spinner.cpp
     src/integrators.cpp
     src/ode_rk4.cpp
     src/ode_cvode.cpp

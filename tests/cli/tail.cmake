@@ -1,0 +1,24 @@
+# CLI tests of `roughcool tail`, included from tests/CMakeLists.txt (roughcool_cli_test is defined there).
+# The paper's Fig. 2 material: the Gaussian theory's bulk is rough, yet a spin above the threshold escapes.
+roughcool_cli_test(tail_fig2_escapes 0 "\"escapes\":true,\"reason\":null,\"threshold\":7\\.5[0-9]*,.*\"crossover_time\":[0-9.e+]+,"
+  tail --eps 0.9 --mu 0.5 --beta0 0.5 --json)
+# Constant beta: the impulse grows with the spin and nothing escapes; no threshold, no crossover, each said why.
+roughcool_cli_test(tail_mu_inf_no_escape 0 "\"escapes\":false,\"reason\":\"the tangential impulse.*\"threshold\":null,.*\"crossover_time\":null,\"crossover_reason\":\"no sphere escapes\""
+  tail --eps 0.9 --mu inf --beta0 0.5 --json)
+# A floor at beta_min = -0.5 restores the spin-proportional impulse (Fig. 2 material).
+roughcool_cli_test(tail_floor_no_escape 0 "\"escapes\":false" tail --eps 0.9 --mu 0.5 --beta0 0.5 --beta-min -0.5 --json)
+# mu = 0: no torque, no spin: the question has no answer and the output says so.
+roughcool_cli_test(tail_mu0_no_spin 0 "\"escapes\":null,\"reason\":\"mu = 0 without a floor: collisions exert no torque"
+  tail --eps 0.9 --mu 0 --json)
+# Finite samples: too small a sample typically holds no sphere above the threshold (Fig. 8 material).
+roughcool_cli_test(tail_fig8_samples 0 "\"n\":10000\\.0,\"expected_escapees\":[0-9.e-]+,\"p_any\":[0-9.e-]+,\"crossover_time\":null,\"reason\":\"a typical sample of this size has no sphere above the threshold\""
+  tail --eps 0.87 --mu 0.25 --beta0 0.43 --n 1e4 --json)
+# Bad input: one line naming the parameter, exit 2.
+roughcool_cli_test(tail_bad_eps 2 "eps = 1.5 is out of range" tail --eps 1.5)
+roughcool_cli_test(tail_bad_n 2 "--n: n = 0 is out of range: allowed \\[1, 1e15\\]" tail --n 0)
+roughcool_cli_test(tail_bad_spin 2 "spin = -1 is out of range" tail --spin -1)
+roughcool_cli_test(tail_empty_n 2 "--n" tail --n 1e4,,1e5)
+# docs/tail.md: every command in it is run and every line shown below it must be in its output.
+add_test(NAME cli_tail_doc_current
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh $<TARGET_FILE:roughcool> ${PROJECT_SOURCE_DIR}/docs/tail.md)
+set_tests_properties(cli_tail_doc_current PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ commands print")
