@@ -22,3 +22,9 @@ roughcool_cli_test(tail_empty_n 2 "--n" tail --n 1e4,,1e5)
 add_test(NAME cli_tail_doc_current
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh $<TARGET_FILE:roughcool> ${PROJECT_SOURCE_DIR}/docs/tail.md)
 set_tests_properties(cli_tail_doc_current PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "all [0-9]+ commands print")
+# The intermediate phase approaches its stable ratio only algebraically (near the fold): still a bulk to escape from.
+roughcool_cli_test(tail_intermediate_phase 0 "\"escapes\":true,.*\"hcs\":\\{\"k\":0\\.62087726" tail --eps 0.9 --mu 0.12 --beta0 0.5 --n 1e6 --json)
+# Smooth phase: the bulk's own rotation outlasts translation, so "escape" has no meaning; said so.
+roughcool_cli_test(tail_smooth_phase 0 "\"escapes\":null,\"reason\":\"the bulk reaches no stationary R/T" tail --eps 0.9 --mu 1e-6 --beta0 0.5 --json)
+# A bulk that does not cool (eps = 1, beta0 = 1, mu = inf conserves energy).
+roughcool_cli_test(tail_no_cooling 0 "\"escapes\":null,\"reason\":\"the bulk does not cool" tail --eps 1 --mu inf --beta0 1 --json)

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/collision.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
@@ -220,14 +221,24 @@ TailTheory tail_theory(const Material& m, const TailOptions& opt) {
   // The HCS the theory reaches from T = 1, R = 0.
   const std::vector<double> taus = log_spaced(1e-3, 1e12, 301);
   const CoolingResult cr = cool(m, 1.0, 0.0, taus, CoolingOptions{});
-  if (!std::isfinite(cr.fixed_point_from_tau)) {
+  const CoolingPoint& last = cr.points.back();
+  const double ratio_end = last.R / last.T;
+  // The stationary ratio: where the integration handed over to the fixed point, or (slow algebraic approach near the
+  // fold of the intermediate phase) the stable zero of Eq. (23) that R/T has come within 1 % of.
+  std::optional<double> k;
+  if (std::isfinite(cr.fixed_point_from_tau)) {
+    k = ratio_end;
+  } else if (m.beta_min == -1.0) {
+    for (const FixedPoint& z : asymptotic_state(m).zeros)
+      if (z.stability == Stability::stable && std::abs(ratio_end - z.k) <= 0.01 * z.k) k = z.k;
+  }
+  if (!k) {
     t.reason = "the bulk reaches no stationary R/T by tau = 1e12 (its own rotation outlasts translation): "
                "no bulk for a spinner to escape from";
     t.crossover_reason = t.reason;
     return t;
   }
-  const CoolingPoint& last = cr.points.back();
-  t.k = last.R / last.T;
+  t.k = *k;
   for (const CoolingPoint& p : cr.points)
     if (std::abs(p.R / p.T - t.k) <= 0.01 * t.k) {
       t.tau0 = p.tau;
@@ -238,7 +249,7 @@ TailTheory tail_theory(const Material& m, const TailOptions& opt) {
   t.a_T = hcs_reduced_rates(m, t.k / q).trans;
   const double sig_w = std::sqrt(t.k / I), rms = std::sqrt(3.0) * sig_w;  // at T = 1
   t.rms_spin0 = rms * std::sqrt(t.T0);
-  if (!(t.a_T < 0.0)) {
+  if (!(t.a_T < -1e-12)) {  // rounding of a rate that vanishes (eps = 1 with beta = 1 or -1)
     t.reason = "the bulk does not cool (a_T = 0): there is no Haff decay to outlast";
     t.crossover_reason = t.reason;
     return t;
