@@ -16,6 +16,7 @@ add_executable(roughcool
   cmd_sim.cpp
   cmd_dsmc.cpp
   cmd_analyze.cpp
+  cmd_tail.cpp
   help_markdown.cpp
 )
 target_compile_features(roughcool PRIVATE cxx_std_20)
