@@ -14,6 +14,7 @@ packages=(
   catch2               # tests (v2.13)
   librandom123-dev     # counter-based RNG streams (Philox)
   gnuplot-nox          # plots in reports and benchmarks
+  libopenmpi-dev openmpi-bin  # sweeps under mpirun (optional: without them sweeps run serially)
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq
