@@ -309,6 +309,29 @@ double number(const Values& v, const std::string& key) {
   return x;
 }
 
+// The engines' parameters for one task (point material, stream id) of the sweep.
+sim::DsmcParams dsmc_params(const SweepConfig& c, const Material& m, std::uint64_t stream) {
+  sim::DsmcParams p;
+  p.N = c.N;
+  p.material = m;
+  p.R0 = c.R0;
+  p.epoch = c.epoch;
+  p.seed = c.seed;
+  p.stream = stream;
+  return p;
+}
+
+sim::Params sim_params(const SweepConfig& c, const Material& m, std::uint64_t stream) {
+  sim::Params p;
+  p.N = c.N;
+  p.phi = c.phi;
+  p.tc = c.tc;
+  p.material = m;
+  p.seed = c.seed;
+  p.stream = stream;
+  return p;
+}
+
 std::uint32_t points_checksum(const std::vector<SweepPoint>& points) {
   std::string s;
   for (const auto& p : points)
@@ -332,22 +355,8 @@ Sweep::Sweep(SweepConfig config, std::vector<SweepPoint> points) : c_(std::move(
     if (!(c_.tau_max > 0 && c_.tau_max <= 1e12)) throw InvalidParameter("tau_max", "(0, 1e12]", c_.tau_max);
     for (const auto& p : points_) sim::check_run_cost(c_.N, p.material.eps, c_.tau_max, c_.replicas);
   }
-  if (c_.engine == SweepEngine::dsmc) {
-    sim::DsmcParams d;
-    d.N = c_.N;
-    d.R0 = c_.R0;
-    d.epoch = c_.epoch;
-    d.material = points_.front().material;
-    sim::validate(d);
-  }
-  if (c_.engine == SweepEngine::sim) {
-    sim::Params s;
-    s.N = c_.N;
-    s.phi = c_.phi;
-    s.tc = c_.tc;
-    s.material = points_.front().material;
-    sim::validate(s);
-  }
+  if (c_.engine == SweepEngine::dsmc) sim::validate(dsmc_params(c_, points_.front().material, 0));
+  if (c_.engine == SweepEngine::sim) sim::validate(sim_params(c_, points_.front().material, 0));
   if (c_.plot) {
     for (const auto& p : points_)
       if (p.material.beta0 != points_.front().material.beta0 || p.material.q != points_.front().material.q)
@@ -434,14 +443,7 @@ std::string Sweep::compute(std::size_t task) const {
     case SweepEngine::theory:
       return encode(task, theory_of(pt.material));
     case SweepEngine::dsmc: {
-      sim::DsmcParams p;
-      p.N = c_.N;
-      p.material = pt.material;
-      p.R0 = c_.R0;
-      p.epoch = c_.epoch;
-      p.seed = c_.seed;
-      p.stream = stream;
-      sim::Dsmc d(p);
+      sim::Dsmc d(dsmc_params(c_, pt.material, stream));
       d.run_to_tau(tau_early);
       const sim::Observables early = d.observe();
       d.run_to_tau(c_.tau_max);
@@ -449,14 +451,7 @@ std::string Sweep::compute(std::size_t task) const {
       return encode(task, late_values(early, late, physical(d.v(), d.scale()), physical(d.w(), d.scale())));
     }
     case SweepEngine::sim: {
-      sim::Params p;
-      p.N = c_.N;
-      p.phi = c_.phi;
-      p.tc = c_.tc;
-      p.material = pt.material;
-      p.seed = c_.seed;
-      p.stream = stream;
-      sim::Simulation s(p);
+      sim::Simulation s(sim_params(c_, pt.material, stream));
       s.equilibrate();
       sim::Observables early{}, late{};
       Values r;
@@ -604,7 +599,7 @@ void Sweep::finish() const {
                         cls, name, style, theory ? name : "R/T " + name + " (" + std::string(enum_name(c_.engine)) + ")");
   const std::string gp = fmt::format(
       "{}set datafile separator ','\nset terminal pngcairo size 800,600 font ',10'\nset output 'phase_diagram.png'\n"
-      "set grid\nset key outside bottom center horizontal\nset xlabel 'eps'\nset ylabel 'mu'\nset yrange [0:*]\n"
+      "set grid\nset offsets graph 0.04, graph 0.04, graph 0.04, 0\nset key outside bottom center horizontal\nset xlabel 'eps'\nset ylabel 'mu'\nset yrange [0:*]\n"
       "set title 'Phase diagram at beta0 = {}, q = {}: {} (points), theory lines'\n{}\n",
       provenance().lines("# "), beta0, q, theory ? "theory phase" : "late-time R/T from " + std::string(enum_name(c_.engine)),
       plot);

@@ -49,3 +49,10 @@ add_test(NAME cli_sweep_docs
   COMMAND bash -c "rm -rf docs_sweep && mkdir docs_sweep && cp '${PROJECT_SOURCE_DIR}/docs/sweep-materials.csv' docs_sweep/ && cd docs_sweep && bash '${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh' '$<TARGET_FILE:roughcool>' '${PROJECT_SOURCE_DIR}/docs/sweep.md'"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sweep_docs PROPERTIES TIMEOUT 120)
+
+# The event-driven engine: a rough-phase point (eps 0.9, beta0 0.5, mu 0.8 > mu2 = 0.2294, Eq. (27)) keeps R/T
+# bounded, as the theory expects.
+roughcool_cli_file_test(sweep_sim_rough_bounded ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_sim/results.csv
+                        "^mu=0.8,.*,0,rough,.*,bounded,bounded,yes$"
+                        sweep --engine sim --grid mu=0.8 --N 300 --tau-max 100 --replicas 2 --force
+                        --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sweep_sim)
