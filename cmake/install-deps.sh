@@ -16,6 +16,7 @@ packages=(
   gnuplot-nox          # plots in reports and benchmarks
   libhdf5-dev          # snapshots in HDF5 (C API)
   python3-h5py         # the test of the documented h5py example
+  libopenmpi-dev openmpi-bin  # sweeps under mpirun (optional: without them sweeps run serially)
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

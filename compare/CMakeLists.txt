@@ -5,5 +5,6 @@ roughcool_add_library(compare
     src/analyze.cpp
     src/report.cpp
     src/derivation.cpp
+    src/sweep.cpp
   PUBLIC_LIBS roughcool::theory roughcool::sim
   PRIVATE_LIBS fmt::fmt)
