@@ -3,6 +3,7 @@ add_executable(roughcool
   cli_common.cpp
   output.cpp
   series_output.cpp
+  plot_output.cpp
   cmd_cool.cpp
   cmd_fig7.cpp
   cmd_report.cpp

@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -20,6 +21,7 @@ struct CoolArgs : CommandArgs {
   std::vector<double> tau;
   TimeGridOptions grid;
   CoolingOptions cooling;
+  PlotOptions plot;
 };
 
 struct CoolResult {
@@ -31,6 +33,7 @@ struct CoolResult {
 
 CoolResult run_cool(const CoolArgs& a) {
   const Material m = a.material.get();
+  a.plot.check();
   // T0, R0, the tolerances and the times are checked by the library (cool, log_spaced), once.
   const CoolingOptions& o = a.cooling;
   const std::vector<double> taus = a.tau.empty() ? a.grid.grid() : a.tau;
@@ -66,8 +69,28 @@ CoolResult run_cool(const CoolArgs& a) {
   return result;
 }
 
+compare::Plot cool_plot(const CoolResult& result) {
+  using namespace compare;
+  const Material& m = result.material;
+  Plot p;
+  p.title = fmt::format("Homogeneous cooling state, Eq. (18), model {}: eps = {}, mu = {}, beta0 = {}",
+                        enum_name(result.cooling.model), m.eps, m.mu, m.beta0);
+  p.provenance = result.output.meta;
+  p.data = {plot_data(result.output.table)};
+  Panel energies{"translational and rotational temperature", "tau", "T, R", AxisScale::automatic,
+                 AxisScale::automatic};
+  energies.key = "bottom left";
+  energies.curves = {{0, 1, 2, 0, CurveStyle::lines, "T", 1}, {0, 1, 3, 0, CurveStyle::lines, "R", 2, 2}};
+  Panel ratio{"ratio of the temperatures", "tau", "R/T", AxisScale::automatic, AxisScale::automatic};
+  ratio.key = "bottom right";
+  ratio.curves = {{0, 1, 4, 0, CurveStyle::lines, "R/T", 3}};
+  p.panels = {energies, ratio};
+  return p;
+}
+
 void write_cool(const CoolResult& result, const CoolArgs& a) {
   write_table_result(result.output, a);
+  a.plot.draw(cool_plot(result));
   if (!a.output.out_file.empty()) {
     const Material& m = result.material;
     const CoolingResult& r = result.cooling;
@@ -105,6 +128,7 @@ void add_cool_options(CLI::App& cmd, CoolArgs& a) {
                   "full (Eq. 18), small-mu (Eqs. 20-21), smooth (Haff, R constant), auto (cheapest model whose "
                   "a-priori error bound meets --rtol)");
   args->output.add_to(*c);
+  args->plot.add_to(*c, "T, R and R/T against tau (log-log)");
 }
 
 const RegisterCommand reg = command<CoolArgs, CoolResult>(

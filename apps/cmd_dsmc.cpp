@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "series_output.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/theory/error.hpp"
@@ -24,6 +25,7 @@ struct DsmcArgs : CommandArgs {
   bool force = false;
   int threads = 0;
   std::size_t N = 20000;
+  PlotOptions plot;
 };
 
 // The simulation library writes the snapshots as it runs; the series is written by write_dsmc.
@@ -35,6 +37,7 @@ struct DsmcResult {
 DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   DsmcArgs o = args;
   complete_and_validate(o);
+  o.plot.check();
   sim::RunDirectory out_dir(o.run.dir, o.force ? sim::DirectoryUse::replace : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
@@ -51,7 +54,10 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
   return {{t, meta}, (std::filesystem::path(o.run.dir) / "series.csv").string()};
 }
 
-void write_dsmc(const DsmcResult& r, const DsmcArgs& a) { write_series(r.series.meta, r.series.table, r.file, a.json); }
+void write_dsmc(const DsmcResult& r, const DsmcArgs& a) {
+  write_series(r.series.meta, r.series.table, r.file, a.json);
+  a.plot.draw(series_plot(r.series.table, r.series.meta, a.mat.get(), a.kappa == 0, "DSMC"));
+}
 
 void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
   CLI::App* c = &cmd;
@@ -66,6 +72,7 @@ void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
                 "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5); 0 = plain Coulomb friction")
       ->capture_default_str();
   c->add_option("--epoch", o->p.epoch, "collisions per particle between velocity rescalings, in [0.01, 1e6]")->capture_default_str();
+  o->plot.add_to(*c, "T, R and R/T against tau (log-log), with Eq. (18) from the first row and the ratio to it");
   add_series_options(*c, {o->run, o->p.seed, o->replicas, o->threads, o->force, o->json}, "series.csv, snapshots");
 }
 

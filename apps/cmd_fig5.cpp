@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
@@ -19,6 +20,7 @@ struct Fig5Args : CommandArgs {
   double x_min = 1.01, x_max = 6.0;
   int points = 200;
   OutputOptions output;
+  PlotOptions plot;
 };
 
 void add_fig5_options(CLI::App& c, Fig5Args& a) {
@@ -30,10 +32,12 @@ void add_fig5_options(CLI::App& c, Fig5Args& a) {
       ->transform(count_in_range("points", 2, 1e6))
       ->capture_default_str();
   a.output.add_to(c);
+  a.plot.add_to(c, "g(x) for each mu (Fig. 5)");
 }
 
 TableResult run_fig5(const Fig5Args& a) {
   const Material base = a.material.m;
+  a.plot.check();
   if (!(a.x_min > 1.0) || !std::isfinite(a.x_min)) throw InvalidParameter("x-min", "(1, inf)", a.x_min);
   if (!(a.x_max > a.x_min) || !std::isfinite(a.x_max)) throw InvalidParameter("x-max", "> x-min", a.x_max);
   std::vector<double> mus = a.mu;
@@ -66,11 +70,41 @@ TableResult run_fig5(const Fig5Args& a) {
   return r;
 }
 
+// Fig. 5: one curve per mu and the line g = 0, whose crossings are the stationary ratios. Near x = 1 g falls
+// steeply to large negative values; the y range shows the crossings.
+compare::Plot fig5_plot(const TableResult& r, const Fig5Args& a) {
+  using namespace compare;
+  Plot p;
+  p.title = fmt::format("Fig. 5: g(x) = x f(x), Eq. (23); eps = {}, beta0 = {}, q = {}", a.material.m.eps,
+                        a.material.m.beta0, a.material.m.q);
+  p.provenance = r.meta;
+  p.data = {plot_data(r.table)};
+  Panel panel{"zeros of g: stationary ratios k = R/T = q (x^2 - 1)", "x = sqrt(1 + k/q)", "g(x)"};
+  panel.key = "bottom right";
+  panel.y_line = 0;
+  double top = 1;
+  for (const auto& row : r.table.rows)
+    for (std::size_t i = 1; i < row.size(); ++i)
+      if (std::isfinite(row[i])) top = std::max(top, std::min(3.0, row[i]));
+  panel.y_min = -1;
+  panel.y_max = top;
+  for (std::size_t i = 1; i < r.table.columns.size(); ++i)
+    panel.curves.push_back({0, 1, static_cast<int>(i + 1), 0, CurveStyle::lines, r.table.columns[i],
+                            static_cast<int>(i)});
+  p.panels = {panel};
+  return p;
+}
+
+void write_fig5(const TableResult& r, const Fig5Args& a) {
+  write_table_result(r, a);
+  a.plot.draw(fig5_plot(r, a));
+}
+
 const RegisterCommand reg = command<Fig5Args, TableResult>(
     "fig5",
     "Fig. 5: g(x) = x f(x) of Eq. (23) against x = sqrt(1 + k/q) for several mu; zeros of g are stationary "
     "ratios k = R/T. Default mu: 0.5 mu1, mu1, (mu1 + mu2)/2, mu2, 2 mu2 (computed for eps, beta0).",
-    add_fig5_options, run_fig5, write_table_result<Fig5Args>);
+    add_fig5_options, run_fig5, write_fig5);
 
 }  // namespace
 }  // namespace roughcool::app

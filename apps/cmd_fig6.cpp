@@ -4,6 +4,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "roughcool/theory/asymptotic.hpp"
 
 namespace roughcool::app {
@@ -14,6 +15,7 @@ struct Fig6Args : CommandArgs {
   std::vector<double> mu{0.01, 0.05, 0.1, 0.2, 0.5, 1.0, infinity};
   int points = 101;
   OutputOptions output;
+  PlotOptions plot;
 };
 
 void add_fig6_options(CLI::App& c, Fig6Args& a) {
@@ -23,9 +25,11 @@ void add_fig6_options(CLI::App& c, Fig6Args& a) {
       ->transform(count_in_range("points", 2, 1e6))
       ->capture_default_str();
   a.output.add_to(c);
+  a.plot.add_to(c, "R/T against eps for each mu (Fig. 6)");
 }
 
 TableResult run_fig6(const Fig6Args& a) {
+  a.plot.check();
   TableResult r{{{"eps"}, {}}, Provenance::for_command("fig6")};
   for (double mu : a.mu) r.table.columns.push_back(fmt::format("k(mu={})", mu));
   for (int i = 0; i < a.points; ++i) {
@@ -53,12 +57,35 @@ TableResult run_fig6(const Fig6Args& a) {
   return r;
 }
 
+// Fig. 6: one curve per mu; a curve ends where f has no zero (R/T grows without bound there).
+compare::Plot fig6_plot(const TableResult& r, const Fig6Args& a) {
+  using namespace compare;
+  Plot p;
+  p.title = fmt::format("Fig. 6: asymptotic R/T from R(0) = 0; beta0 = {}, q = {}", a.material.m.beta0,
+                        a.material.m.q);
+  p.provenance = r.meta;
+  p.data = {plot_data(r.table)};
+  Panel panel{"a curve ends where the rotational energy survives (no zero of Eq. 23)", "eps", "R/T",
+              AxisScale::linear, AxisScale::automatic};
+  panel.key = "top right";
+  for (std::size_t i = 1; i < r.table.columns.size(); ++i)
+    panel.curves.push_back({0, 1, static_cast<int>(i + 1), 0, CurveStyle::lines, r.table.columns[i],
+                            static_cast<int>(i)});
+  p.panels = {panel};
+  return p;
+}
+
+void write_fig6(const TableResult& r, const Fig6Args& a) {
+  write_table_result(r, a);
+  a.plot.draw(fig6_plot(r, a));
+}
+
 const RegisterCommand reg = command<Fig6Args, TableResult>(
     "fig6",
     "Fig. 6: asymptotic ratio R/T against eps (evenly spaced in [0, 1]) for several mu, starting from "
     "R(0) = 0: the smallest (stable) zero of Eq. (23). Where f has no zero R/T grows without bound "
     "(rotational energy survives) and the value is written as inf - never NaN.",
-    add_fig6_options, run_fig6, write_table_result<Fig6Args>);
+    add_fig6_options, run_fig6, write_fig6);
 
 }  // namespace
 }  // namespace roughcool::app

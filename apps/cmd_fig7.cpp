@@ -1,7 +1,10 @@
 // roughcool fig7: the crossover between the two phases in mu (paper Fig. 7): T(tau), R(tau) for a family of mu.
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include <fmt/format.h>
+
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -14,10 +17,12 @@ struct Fig7Args : CommandArgs {
   std::vector<double> mus{0.01, 0.05, 0.1, 0.2, 0.5, 1.0, 10.0, infinity};
   TimeGridOptions grid{1e-2, 1e12, 57};
   double rtol = 1e-10;
+  PlotOptions plot;
 };
 
 TableResult run_fig7(const Fig7Args& a) {
   if (a.mus.empty()) throw InvalidParameter("mu-list", "one or more values in [0, inf]", "an empty list");
+  a.plot.check();
   // The grid and rtol are checked by the library (log_spaced, cool), once.
   const auto taus = a.grid.grid();
   CoolingOptions o;
@@ -42,13 +47,44 @@ void add_fig7_options(CLI::App& c, Fig7Args& a) {
   a.grid.add_to(c);
   c.add_option("--rtol", a.rtol, "relative accuracy of T and R")->capture_default_str();
   a.output.add_to(c);
+  a.plot.add_to(c, "T and R against tau for each mu (log-log, Fig. 7)");
+}
+
+// Fig. 7: T and R against tau, one curve per mu (one data block per mu).
+compare::Plot fig7_plot(const TableResult& r, const Fig7Args& a) {
+  using namespace compare;
+  const Material& m = a.material.m;
+  Plot p;
+  p.title = fmt::format("Fig. 7: crossover in mu; eps = {}, beta0 = {}, T(0) = 1, R(0) = 0", m.eps, m.beta0);
+  p.provenance = r.meta;
+  Panel T{"translational temperature", "tau", "T", AxisScale::automatic, AxisScale::automatic};
+  Panel R{"rotational temperature", "tau", "R", AxisScale::automatic, AxisScale::automatic};
+  T.key = R.key = "bottom left";
+  for (const auto& row : r.table.rows) {
+    // A new mu starts where the time starts again (a value may appear twice in the list).
+    if (p.data.empty() || p.data.back().rows.back()[0] != row[0] || p.data.back().rows.back()[1] >= row[1]) {
+      p.data.push_back({r.table.columns, {}});
+      const int k = static_cast<int>(p.data.size());
+      const std::string title = fmt::format("mu = {}", row[0]);
+      T.curves.push_back({p.data.size() - 1, 2, 3, 0, CurveStyle::lines, title, k});
+      R.curves.push_back({p.data.size() - 1, 2, 4, 0, CurveStyle::lines, title, k});
+    }
+    p.data.back().rows.push_back(row);
+  }
+  p.panels = {T, R};
+  return p;
+}
+
+void write_fig7(const TableResult& r, const Fig7Args& a) {
+  write_table_result(r, a);
+  a.plot.draw(fig7_plot(r, a));
 }
 
 const RegisterCommand reg = command<Fig7Args, TableResult>(
     "fig7",
     "Crossover between the smooth and rough phases in mu (paper Fig. 7): T(tau) and R(tau) from Eq. (18) for a "
     "family of mu at fixed eps, beta0 (defaults eps = 0.97, beta0 = -0.99), T(0) = 1, R(0) = 0. Long CSV: mu,tau,T,R.",
-    add_fig7_options, run_fig7, write_table_result<Fig7Args>);
+    add_fig7_options, run_fig7, write_fig7);
 
 }  // namespace
 }  // namespace roughcool::app

@@ -1,11 +1,14 @@
 // roughcool phase: the phase lines mu1(eps) and mu2(eps) at fixed beta0 (Fig. 4), or mu1(beta0) at fixed eps.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string_view>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
+#include "roughcool/compare/report.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
 
@@ -19,6 +22,7 @@ struct PhaseArgs : CommandArgs {
   double beta0_min = -0.99, beta0_max = 1.0;
   int points = 101;
   OutputOptions output;
+  PlotOptions plot;
 };
 
 void add_phase_options(CLI::App& c, PhaseArgs& a) {
@@ -33,6 +37,7 @@ void add_phase_options(CLI::App& c, PhaseArgs& a) {
   c.add_option("--eps-min", a.eps_min, "smallest eps, in [0, 1] (--vary eps)")->capture_default_str();
   c.add_option("--eps-max", a.eps_max, "largest eps, in [0, 1], > eps-min (--vary eps)")->capture_default_str();
   a.output.add_to(c);
+  a.plot.add_to(c, "the phase diagram (mu1 and mu2, Fig. 4)");
 }
 
 // Each mode has its own options; one of the other mode would be ignored.
@@ -55,6 +60,7 @@ std::vector<double> even_grid(double lo, double hi, int points) {
 
 TableResult run_phase(const PhaseArgs& a) {
   refuse_options_of_other_mode(a);
+  a.plot.check();
   const Material& m = a.material.m;
   TableResult r{{}, Provenance::for_command("phase")};
   if (a.vary == ContinuationParameter::eps) {
@@ -83,12 +89,58 @@ TableResult run_phase(const PhaseArgs& a) {
   return r;
 }
 
+// Fig. 4: the two lines, the three phases named between them, and (on the line in eps) the paper's simulated
+// scenes whose beta0 is the line's.
+compare::Plot phase_plot(const TableResult& r, const PhaseArgs& a) {
+  using namespace compare;
+  const bool vary_eps = a.vary == ContinuationParameter::eps;
+  const std::string x = vary_eps ? "eps" : "beta0";
+  Plot p;
+  p.title = vary_eps ? fmt::format("Phase diagram (Fig. 4): beta0 = {}, q = {}", a.material.m.beta0, a.material.m.q)
+                     : fmt::format("Phase lines against beta0: eps = {}, q = {}", a.material.m.eps, a.material.m.q);
+  p.provenance = r.meta;
+  p.data = {plot_data(r.table)};
+  Panel panel{"", x, "mu", AxisScale::linear, AxisScale::linear};
+  panel.key = "top right";
+  panel.curves = {{0, 1, 2, 0, CurveStyle::lines, "mu1 (fold of Eq. 23)", 1},
+                  {0, 1, 3, 0, CurveStyle::lines, "mu2 (Eq. 27)", 2, 2}};
+  double top = 0;
+  for (const auto& row : r.table.rows) top = std::max({top, row[1], row[2]});
+  // The phases are named in the middle of the x range, below mu1, between the lines and above mu2.
+  const auto& mid = r.table.rows[r.table.rows.size() / 2];
+  PlotData scenes{{x, "mu"}, {}};
+  if (vary_eps)
+    for (const auto& entry : EnumNames<Scene>::table) {
+      const Material m = scene_material(entry.value);
+      if (m.beta0 != a.material.m.beta0 || m.eps < a.eps_min || m.eps > a.eps_max) continue;
+      scenes.rows.push_back({m.eps, m.mu});
+      top = std::max(top, m.mu);
+      panel.labels.push_back({m.eps, m.mu + 0.04 * top, fmt::format("{} scene", entry.name)});
+    }
+  panel.y_min = 0;
+  panel.y_max = 1.25 * top > 0 ? 1.25 * top : 1.0;
+  panel.labels.push_back({mid[0], 0.5 * mid[1], "smooth"});
+  if (mid[2] - mid[1] > 0.08 * top) panel.labels.push_back({mid[0], 0.5 * (mid[1] + mid[2]), "intermediate"});
+  panel.labels.push_back({mid[0], mid[2] + 0.5 * (panel.y_max - mid[2]), "rough"});
+  if (!scenes.rows.empty()) {
+    p.data.push_back(scenes);
+    panel.curves.push_back({1, 1, 2, 0, CurveStyle::points, "the paper's simulated scenes", 7});
+  }
+  p.panels = {panel};
+  return p;
+}
+
+void write_phase(const TableResult& r, const PhaseArgs& a) {
+  write_table_result(r, a);
+  a.plot.draw(phase_plot(r, a));
+}
+
 const RegisterCommand reg = command<PhaseArgs, TableResult>(
     "phase",
     "Phase diagram at fixed beta0 (Fig. 4): columns eps, mu1, mu2. mu < mu1: smooth phase (rotational energy "
     "survives), mu1 < mu < mu2: intermediate (depends on R(0)/T(0)), mu > mu2: rough (constant R/T). mu1 by "
     "pseudo-arclength continuation of the fold of Eq. (23), corrected by Newton at each eps.",
-    add_phase_options, run_phase, write_table_result<PhaseArgs>);
+    add_phase_options, run_phase, write_phase);
 
 }  // namespace
 }  // namespace roughcool::app

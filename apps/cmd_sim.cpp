@@ -13,6 +13,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "series_output.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/error.hpp"
@@ -30,6 +31,7 @@ struct SimArgs : CommandArgs {
   bool json = false;
   bool force = false;
   std::size_t N = 3250;
+  PlotOptions plot;
 };
 
 // Progress bar with ETA on stderr, only when stderr is a terminal.
@@ -93,6 +95,7 @@ struct SimResult {
 SimResult run_sim(const SimArgs& args) {
   SimArgs o = args;
   complete_and_validate(o);
+  o.plot.check();
   sim::RunDirectory out_dir(o.run.dir, o.run.resume ? sim::DirectoryUse::resume
                                        : o.force    ? sim::DirectoryUse::replace
                                                     : sim::DirectoryUse::fresh);
@@ -171,6 +174,7 @@ void write_sim(const SimResult& result, const SimArgs& o) {
   }
   const Table t = series_table({results.begin(), results.end()}, meta);
   write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
+  o.plot.draw(series_plot(t, meta, o.mat.get(), o.kappa == 0 && o.p.tc == 0, "event-driven MD"));
   if (collapse) std::rethrow_exception(collapse);
 }
 
@@ -212,6 +216,7 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
               "continue from OUT/checkpoint.bin (bit-identical to an uninterrupted run); --tau-max at least that of "
               "the run that wrote it")
       ->excludes(force);
+  o->plot.add_to(*c, "T, R and R/T against tau (log-log), with Eq. (18) from the first row and the ratio to it");
   add_enum_option(*c, "--queue", o->p.queue, "event queue: calendar (O(1), default) or heap (binary heap, for comparison)");
 }
 

@@ -4,5 +4,6 @@ roughcool_add_library(compare
     src/diagnostics.cpp
     src/report.cpp
     src/derivation.cpp
+    src/plot.cpp
   PUBLIC_LIBS roughcool::theory roughcool::sim
   PRIVATE_LIBS fmt::fmt)

@@ -33,6 +33,7 @@ roughcool_add_test(test_output_file SOURCES test_output_file.cpp LIBS roughcool:
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
 roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
+roughcool_add_test(test_plot SOURCES test_plot.cpp LIBS roughcool::compare)
 
 # Packaging: find_package(roughcool) from an installed tree.
 add_test(NAME package_consumer
@@ -59,7 +60,7 @@ function(roughcool_cli_file_test name file pattern)
   set_tests_properties(cli_${name} PROPERTIES TIMEOUT 120)
 endfunction()
 # One file per command (and output.cmake: where any command's output goes).
-foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits output)
+foreach(command main cool fig5 fig6 fig7 mu1 phase ratio rates derive report sim dsmc numeric_limits output plot)
   include(${CMAKE_CURRENT_SOURCE_DIR}/cli/${command}.cmake)
 endforeach()
 

@@ -4,9 +4,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
+#include <limits>
 
+#include "roughcool/compare/plot.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
@@ -175,6 +176,66 @@ Provenance Report::provenance() const {
   return p;
 }
 
+Plot Report::cooling_plot() const {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const bool dsmc = c_.dsmc_N > 0, se = c_.replicas > 1;
+  Plot p;
+  p.title = fmt::format("{} scene: eps = {}, mu = {}, beta0 = {}; theory (lines) against event-driven MD (N = {}, "
+                        "{} replicas){}", c_.scene, c_.material.eps, c_.material.mu, c_.material.beta0, c_.N,
+                        c_.replicas, dsmc ? fmt::format(" and DSMC (N = {})", c_.dsmc_N) : std::string());
+  p.provenance = provenance().set("content", "theory vs simulation");
+  PlotData d{{"tau", "T_sim", "T_se", "R_sim", "R_se", "T_theory", "R_theory", "T_dsmc", "R_dsmc", "T_sim_ratio",
+              "R_sim_ratio", "T_dsmc_ratio", "R_dsmc_ratio"},
+             {}};
+  for (const auto& r : rows_) {
+    const double Td = dsmc ? r.T_dsmc : nan, Rd = dsmc ? r.R_dsmc : nan;
+    d.rows.push_back({r.tau, r.T_sim, se ? r.T_se : nan, r.R_sim, se ? r.R_se : nan, r.T_theory, r.R_theory, Td,
+                      Rd, r.T_sim / r.T_theory, r.R_sim / r.R_theory, Td / r.T_theory, Rd / r.R_theory});
+  }
+  p.data = {d};
+  const CurveStyle sim = se ? CurveStyle::error_bars : CurveStyle::points;
+  Panel energies{"cooling curves", "tau", "T, R", AxisScale::automatic, AxisScale::automatic};
+  energies.key = "bottom left";
+  energies.curves = {{0, 1, 6, 0, CurveStyle::lines, "T theory (Eq. 18)", 1},
+                     {0, 1, 7, 0, CurveStyle::lines, "R theory", 2},
+                     {0, 1, 2, se ? 3 : 0, sim, "T simulation", 1},
+                     {0, 1, 4, se ? 5 : 0, sim, "R simulation", 2}};
+  Panel ratio{"simulation / theory", "tau", "ratio to Eq. (18)", AxisScale::automatic, AxisScale::linear};
+  ratio.key = "top left";
+  ratio.y_line = 1;
+  ratio.curves = {{0, 1, 10, 0, CurveStyle::points, "T MD", 1}, {0, 1, 11, 0, CurveStyle::points, "R MD", 2}};
+  if (dsmc) {
+    energies.curves.push_back({0, 1, 8, 0, CurveStyle::points, "T DSMC", 1, 2});
+    energies.curves.push_back({0, 1, 9, 0, CurveStyle::points, "R DSMC", 2, 2});
+    ratio.curves.push_back({0, 1, 12, 0, CurveStyle::points, "T DSMC", 1, 2});
+    ratio.curves.push_back({0, 1, 13, 0, CurveStyle::points, "R DSMC", 2, 2});
+  }
+  p.panels = {energies, ratio};
+  return p;
+}
+
+Plot Report::histogram_plot() const {
+  Plot p;
+  p.title = fmt::format("{} scene: histogram of ln|omega| at tau = {} ({} spheres pooled; cf. the paper's Fig. 9)",
+                        c_.scene, c_.tau_max, spin_.n);
+  p.provenance = provenance().set("content", fmt::format("histogram of ln|omega| at tau = {}", c_.tau_max));
+  // Counts on a log axis: the few fast spinners that hold much of the rotational energy stay visible.
+  const double scale = double(spin_.n) * hist_.bin_width;
+  PlotData d{{"ln_abs_omega", "count", "maxwell_expected", "lognormal_expected"}, {}};
+  for (std::size_t i = 0; i < hist_.centre.size(); ++i)
+    d.rows.push_back({hist_.centre[i], hist_.density[i] * scale, hist_.maxwell[i] * scale,
+                      hist_.lognormal[i] * scale});
+  p.data = {d};
+  Panel h{"spheres per bin (log scale)", "ln |omega|", "spheres per bin", AxisScale::linear, AxisScale::log};
+  h.key = "top left";
+  h.y_min = 0.5;
+  h.curves = {{0, 1, 2, 0, CurveStyle::steps, "simulation", 1},
+              {0, 1, 3, 0, CurveStyle::lines, "Maxwellian (same <omega^2>)", 2},
+              {0, 1, 4, 0, CurveStyle::lines, "log-normal fit", 3, 2}};
+  p.panels = {h};
+  return p;
+}
+
 void Report::write() const {
   const auto header = [this](const std::string& what) { return provenance().set("content", what).lines("# "); };
   const fs::path dir(c_.out_dir);
@@ -199,36 +260,26 @@ void Report::write() const {
   write_text(dir / "spin_histogram.csv", hcsv);
 
   // plots
-  const std::string gp_cool = fmt::format(
-      "set datafile separator ','\nset terminal pngcairo size 800,560 font ',10'\nset output 'cooling.png'\n"
-      "set logscale xy\nset format x '10^{{%L}}'\nset format y '10^{{%L}}'\nset grid\nset key bottom left\n"
-      "set xlabel 'tau'\nset ylabel 'T, R'\nset title 'eps = {}, mu = {}, beta0 = {}: theory (lines) vs simulation "
-      "(points, N = {}, {} replicas)'\n"
-      "plot 'comparison.csv' every ::1 using 1:6 with lines lw 2 lc 1 title 'T theory (Eq. 18)', \\\n"
-      "     '' every ::1 using 1:7 with lines lw 2 lc 2 title 'R theory', \\\n"
-      "     '' every ::1 using 1:2:3 with yerrorbars pt 7 ps 0.6 lc 1 title 'T simulation', \\\n"
-      "     '' every ::1 using 1:4:5 with yerrorbars pt 5 ps 0.6 lc 2 title 'R simulation'{}\n",
-      c_.material.eps, c_.material.mu, c_.material.beta0, c_.N, c_.replicas,
-      c_.dsmc_N > 0 ? ", \\\n     '' every ::1 using 1:8 with points pt 6 ps 0.8 lc 1 title 'T DSMC', \\\n"
-                      "     '' every ::1 using 1:10 with points pt 4 ps 0.8 lc 2 title 'R DSMC'"
-                    : "");
-  write_text(dir / "cooling.gp", gp_cool);
-  const std::string gp_hist = fmt::format(
-      "set datafile separator ','\nset terminal pngcairo size 800,560 font ',10'\nset output 'spin_histogram.png'\n"
-      "set grid\nset xlabel 'ln |omega|'\nset ylabel 'probability density'\n"
-      "set title 'Histogram of ln|omega| at tau = {} (cf. paper Fig. 9)'\n"
-      "plot 'spin_histogram.csv' using 1:2 with boxes fs solid 0.4 title 'simulation', \\\n"
-      "     '' using 1:3 with lines lw 2 title 'Maxwellian (same <omega^2>)', \\\n"
-      "     '' using 1:4 with lines lw 2 dt 2 title 'log-normal fit'\n",
-      c_.tau_max);
-  write_text(dir / "spin_histogram.gp", gp_hist);
-  bool plotted = false;
-  if (c_.plots && std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+  const Plot plots[] = {cooling_plot(), histogram_plot()};
+  const char* names[] = {"cooling.png", "spin_histogram.png"};
+  bool plotted = c_.plots && gnuplot_available();
+  std::string log;
+  for (int i = 0; i < 2; ++i) {
+    const std::string png = (dir / names[i]).string();
+    if (!plotted) {
+      write_plot_script(plots[i], png);
+      continue;
+    }
     // gnuplot's warnings (a font it substitutes, an empty histogram) go to gnuplot.log, not to our stderr.
-    const std::string cmd = fmt::format("cd '{}' && gnuplot cooling.gp 2>gnuplot.log && gnuplot spin_histogram.gp 2>>gnuplot.log",
-                                        dir.string());
-    plotted = std::system(cmd.c_str()) == 0;
+    try {
+      log += write_plot(plots[i], png);
+    } catch (const InputError& e) {
+      log += std::string(e.what()) + "\n";
+      write_plot_script(plots[i], png);
+      plotted = false;
+    }
   }
+  if (c_.plots) write_text(dir / "gnuplot.log", log);
 
   // report
   const auto& m = c_.material;

@@ -21,6 +21,14 @@ roughcool_cli_test(dsmc_output_directory_names_reason 2 "cannot create output di
 # The same work estimate holds for DSMC, for all replicas together.
 roughcool_cli_test(dsmc_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas" dsmc --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_cost)
 roughcool_cli_test(dsmc_epoch_tiny_refused 2 "epoch = 1e-300 is out of range: allowed \\[0\\.01, 1e6\\]" dsmc --N 100 --tau-max 1 --epoch 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_epoch)
+# The long runs of docs/dsmc.md ("What DSMC tells ..."): 8 replicas of 20000 particles to tau = 1e6 in the Fig. 2
+# scene (T about 1 % below Eq. (18), R/T steady at 0.740) and the Fig. 8 scene (R/T grows by three decades).
+foreach(scene fig2 fig8)
+  add_test(NAME cli_dsmc_docs_long_run_${scene}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/dsmc_figures.sh $<TARGET_FILE:roughcool> ${scene}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_dsmc_docs_long_run_${scene} PROPERTIES TIMEOUT 300)
+endforeach()
 add_test(NAME cli_dsmc COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc
          -P ${CMAKE_CURRENT_LIST_FILE})
 set_tests_properties(cli_dsmc PROPERTIES TIMEOUT 120)

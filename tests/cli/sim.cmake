@@ -18,6 +18,11 @@ roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim
 # A run whose work has no practical end is refused up front with the longest run within the budget: elastic spheres
 # do not cool, so the collisions grow in proportion to tau (1e18 ran for minutes).
 roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas at eps = 1" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)
+# The smooth-sphere figures of docs/sim.md ("Tests"): T above Haff's law at eps = 0.9, 8 replicas to tau = 100.
+add_test(NAME cli_sim_docs_smooth_above_haff
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_figures.sh $<TARGET_FILE:roughcool>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_sim_docs_smooth_above_haff PROPERTIES TIMEOUT 300)
 add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
          -P ${CMAKE_CURRENT_LIST_FILE})
 set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)

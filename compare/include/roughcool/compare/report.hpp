@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "roughcool/compare/diagnostics.hpp"
+#include "roughcool/compare/plot.hpp"
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/material.hpp"
@@ -82,6 +83,10 @@ class Report {
   /// What made the report: program, version, scene, material, simulation and DSMC parameters, theory method.
   /// Every table's header and the command's JSON carry it.
   Provenance provenance() const;
+  /// The plots of write(): cooling curves with the ratio to the theory (log-log), and the ln|omega| histogram
+  /// as counts on a log axis with the Maxwellian and the fitted log-normal.
+  Plot cooling_plot() const;
+  Plot histogram_plot() const;
   const AsymptoticState& asymptotic() const { return asym_; }
   const std::vector<ComparisonRow>& comparison() const { return rows_; }
   const VectorDiagnostics& spin() const { return spin_; }
