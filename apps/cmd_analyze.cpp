@@ -1,9 +1,15 @@
 // roughcool analyze: what existing snapshots say about the homogeneous cooling state (docs/analyze.md).
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "plot_output.hpp"
 #include "roughcool/compare/analyze.hpp"
 #include "roughcool/sim/snapshot.hpp"
 
@@ -14,17 +20,93 @@ struct AnalyzeArgs : CommandArgs {
   std::vector<std::string> files;
   compare::AnalyzeOptions options;
   OutputOptions output;
+  PlotOptions plot;
 };
+
+/// Bins of the ln|omega| histogram of --plot.
+constexpr int plot_bins = 60;
 
 struct AnalyzeResult {
   nlohmann::ordered_json analysis;
   Provenance meta;
+  std::optional<compare::Plot> plot;  ///< with --plot
 };
+
+// The ln|omega| histogram of the snapshots (--plot): spheres per bin on a log axis, so that the few fast spinners
+// in the tail stay visible; beside it the fitted log-normal and the Maxwellian of the same median, both as
+// expected counts, and the fast-spinner threshold. With several snapshots each is taken relative to its own median
+// (their scales differ when their tau do), the log-normal fitted to the pooled values.
+compare::Plot spin_plot(const std::vector<sim::Snapshot>& snaps, const Provenance& meta) {
+  using namespace compare;
+  const bool several = snaps.size() > 1;
+  std::vector<double> x;  // ln|omega|, or ln(|omega|/median) of its snapshot
+  double median_single = 0;
+  for (const auto& s : snaps) {
+    std::vector<double> norms(s.N);
+    for (std::size_t i = 0; i < s.N; ++i)
+      norms[i] = std::hypot(s.w_phys(i, 0), s.w_phys(i, 1), s.w_phys(i, 2));
+    std::vector<double> sorted = norms;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+    median_single = median;
+    for (const double n : norms)
+      if (n > 0 && (!several || median > 0)) x.push_back(std::log(several ? n / median : n));
+  }
+  const std::string x_label = several ? "ln(|omega| / median |omega| of its snapshot)" : "ln |omega|";
+  Plot p;
+  p.provenance = meta;
+  p.provenance.set("histogram_bins", plot_bins);
+  PlotData hist{{"ln_abs_omega", "count", "lognormal_expected", "maxwellian_expected"}, {}};
+  double mean = 0, var = 0;
+  for (const double v : x) mean += v;
+  if (!x.empty()) mean /= double(x.size());
+  for (const double v : x) var += (v - mean) * (v - mean);
+  const double sd = x.size() > 1 ? std::sqrt(var / double(x.size())) : 0.0;
+  // Maxwellian of |omega| with the sample's median: sigma = median / sqrt(median of chi^2_3) (= 2.365974).
+  const double median = several ? 1.0 : median_single;
+  const double sigma = median / std::sqrt(2.3659738843753377);
+  double top = 1;
+  if (!x.empty()) {
+    const auto [lo_it, hi_it] = std::minmax_element(x.begin(), x.end());
+    const double lo = *lo_it, hi = *hi_it > *lo_it ? *hi_it : *lo_it + 1.0;
+    const int bins = plot_bins;
+    const double width = (hi - lo) / bins;
+    std::vector<double> count(static_cast<std::size_t>(bins), 0.0);
+    for (const double v : x) count[static_cast<std::size_t>(std::min(bins - 1, int((v - lo) / width)))] += 1.0;
+    const double n = double(x.size());
+    for (int b = 0; b < bins; ++b) {
+      const double c = lo + (b + 0.5) * width, u = std::exp(c);
+      const double z = sd > 0 ? (c - mean) / sd : 0.0;
+      const double lognormal = sd > 0 ? n * width * std::exp(-0.5 * z * z) / (std::sqrt(2 * std::numbers::pi) * sd) : 0.0;
+      const double maxwell = sigma > 0 ? n * width * std::sqrt(2.0 / std::numbers::pi) * std::pow(u / sigma, 3) *
+                                             std::exp(-0.5 * (u / sigma) * (u / sigma))
+                                       : 0.0;
+      hist.rows.push_back({c, count[static_cast<std::size_t>(b)], lognormal, maxwell});
+      top = std::max(top, count[static_cast<std::size_t>(b)]);
+    }
+  }
+  const double threshold = std::log(compare::fast_spinner_factor * median);
+  p.title = fmt::format("ln|omega| of {} snapshot(s), {} spinning spheres: counts on a log axis", snaps.size(), x.size());
+  p.data = {hist, {{"ln_abs_omega", "count"}, {{threshold, 0.5}, {threshold, 2 * top}}}};
+  Panel h{fmt::format("log-normal fit: mean {:.3g}, sd {:.3g}; Maxwellian of the same median", mean, sd), x_label,
+          "spheres per bin", AxisScale::linear, AxisScale::log};
+  h.key = "top left";
+  h.y_min = 0.5;
+  h.y_max = 2 * top;
+  h.curves = {{0, 1, 2, 0, CurveStyle::steps, "snapshot(s)", 1},
+              {0, 1, 3, 0, CurveStyle::lines, "log-normal fit", 3, 2},
+              {0, 1, 4, 0, CurveStyle::lines, "Maxwellian, same median", 2},
+              {1, 1, 2, 0, CurveStyle::lines, fmt::format("fast spinners: > {:g} x median", compare::fast_spinner_factor), 7, 3, 1}};
+  p.panels = {h};
+  return p;
+}
+
 
 AnalyzeResult run_analyze(const AnalyzeArgs& a) {
   // The grid is checked before any file is read: a bad option costs no reading of large files.
   require_range("grid", a.options.grid, compare::min_analyze_grid, compare::max_analyze_grid,
                 fmt::format("an integer in [{}, {}]", compare::min_analyze_grid, compare::max_analyze_grid));
+  a.plot.check();
   std::vector<sim::Snapshot> snaps;
   for (const auto& f : a.files) snaps.push_back(sim::read_snapshot(f));
   const compare::Analysis an = compare::analyze_snapshots(snaps, a.files, a.options);
@@ -32,7 +114,9 @@ AnalyzeResult run_analyze(const AnalyzeArgs& a) {
   meta.set("snapshots", a.files.size()).set("grid", a.options.grid);
   meta.set("method", "moments, KS tests and census of the spins; cell averages and Fourier modes at 2 pi/L "
                      "(docs/analyze.md)");
-  return {compare::analysis_json(an), meta};
+  AnalyzeResult r{compare::analysis_json(an), meta, std::nullopt};
+  if (a.plot.wanted()) r.plot = spin_plot(snaps, meta);
+  return r;
 }
 
 // One line per quantity: "section.name = value", with " +- se" when there is a standard error.
@@ -57,6 +141,7 @@ void render(const nlohmann::ordered_json& j, const std::string& prefix, std::str
 }
 
 void write_analyze(const AnalyzeResult& r, const AnalyzeArgs& a) {
+  if (r.plot) a.plot.draw(*r.plot);
   if (a.output.json) {
     print_json(r.meta, r.analysis);
     return;
@@ -80,6 +165,8 @@ void add_analyze_options(CLI::App& c, AnalyzeArgs& a) {
       ->transform(count_in_range("grid", compare::min_analyze_grid, compare::max_analyze_grid))
       ->capture_default_str();
   a.output.add_to(c, false);
+  a.plot.add_to(c, "the histogram of ln|omega| (spheres per bin on a log axis) with the fitted log-normal and the "
+                   "Maxwellian of the same median");
 }
 
 const RegisterCommand reg = command<AnalyzeArgs, AnalyzeResult>(

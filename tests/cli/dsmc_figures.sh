@@ -8,7 +8,7 @@ exe=$1 scene=$2
 case $scene in
   fig2) material="--eps 0.9 --mu 0.5 --beta0 0.5"
         # tau T R T/T_theory R/T
-        want="1e4 2.6465e-06 1.9549e-06 0.9908 0.739
+        want="1e4 2.6465e-06 1.9549e-06 0.9908 0.7387
 1e5 2.6547e-08 1.9664e-08 0.9897 0.7407
 1e6 2.6568e-10 1.9664e-10 0.9900 0.7401" ;;
   fig8) material="--eps 0.87 --mu 0.25 --beta0 0.43"

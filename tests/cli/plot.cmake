@@ -43,3 +43,12 @@ add_test(NAME cli_plot_docs_commands
           ${CMAKE_CURRENT_BINARY_DIR}/plot_docs ${PROJECT_SOURCE_DIR}/docs
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_plot_docs_commands PROPERTIES TIMEOUT 300)
+# analyze --plot: the ln|omega| histogram of a DSMC snapshot of the Fig. 8 scene, 60 bins, and the two points of
+# the fast-spinner threshold line.
+add_test(NAME cli_plot_analyze
+  COMMAND bash -c "set -e; $<TARGET_FILE:roughcool> dsmc --N 2000 --eps 0.87 --mu 0.25 --beta0 0.43 --tau-max 100 --snapshot-tau 100 --out plot_analyze_run --force >/dev/null; bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/plot_test.sh plot_analyze.png 60,2 -- $<TARGET_FILE:roughcool> analyze plot_analyze_run/snapshot_000_tau_100.h5 --plot plot_analyze.png"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+roughcool_cli_test(plot_analyze_not_png 2 "--plot: 'x.svg' is not a file name ending in .png" analyze no-such-snapshot.h5 --plot x.svg)
+# The report's ln|omega| histogram: counts on a log axis (a linear density axis hides the fast spinners).
+roughcool_cli_file_test(plot_report_histogram_log_counts cli_plot_report/spin_histogram.gp "set logscale y"
+                        report --N 400 --dsmc-N 0 --tau-max 0.2 --replicas 1 --no-plots -o cli_plot_report)
