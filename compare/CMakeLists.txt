@@ -6,5 +6,6 @@ roughcool_add_library(compare
     src/report.cpp
     src/derivation.cpp
     src/sweep.cpp
+    src/plot.cpp
   PUBLIC_LIBS roughcool::theory roughcool::sim
   PRIVATE_LIBS fmt::fmt)

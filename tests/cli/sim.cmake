@@ -31,6 +31,11 @@ endforeach()
 roughcool_cli_file_test(sim_L_over_Lc_smooth ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth/timeseries.csv
                         "^# L_over_Lc_start: 0\\.909" sim --N 3250 --mu 0 --tau-max 0.01 --force
                         --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth)
+# The smooth-sphere figures of docs/sim.md ("Tests"): T above Haff's law at eps = 0.9, 8 replicas to tau = 100.
+add_test(NAME cli_sim_docs_smooth_above_haff
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sim_figures.sh $<TARGET_FILE:roughcool>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_sim_docs_smooth_above_haff PROPERTIES TIMEOUT 300)
 add_test(NAME cli_sim COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_sim
          -P ${CMAKE_CURRENT_LIST_FILE})
 set_tests_properties(cli_sim PROPERTIES TIMEOUT 300)
