@@ -47,21 +47,7 @@ CoolResult run_cool(const CoolArgs& a) {
   }();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  CoolResult result{{{{"tau", "T", "R", "R_over_T"}, {}}, Provenance::for_command("cool")}, m, r, seconds};
-  Provenance& meta = result.output.meta;
-  meta.material(m)
-      .set("T0", a.T0)
-      .set("R0", a.R0)
-      .set("model_requested", std::string(enum_name(o.model)))
-      .set("model", std::string(enum_name(r.model)))
-      .set("model_error_bound", json_number(r.model_error_bound))
-      .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(enum_name(o.method)))
-      .set("rtol", o.rtol)
-      .set("atol_log_variables", o.atol)
-      .set("variables", r.model == CoolingModel::full ? "s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T); Taylor start at tau = 1e-7/sqrt(T0)" : "s = ln(1 + sqrt(T0) tau), Y = ln R; T exact (Haff)")
-      .set("steps", r.stats.steps)
-      .set("rhs_evals", r.stats.rhs_evals);
-  if (o.method == OdeMethod::rk4) meta.set("rk4_step", o.rk4_step);
+  CoolResult result{{{{"tau", "T", "R", "R_over_T"}, {}}, cooling_provenance(m, a.T0, a.R0, o, r)}, m, r, seconds};
   for (const auto& p : r.points) result.output.table.rows.push_back({p.tau, p.T, p.R, p.R / p.T});
   return result;
 }

@@ -14,6 +14,8 @@ packages=(
   catch2               # tests (v2.13)
   librandom123-dev     # counter-based RNG streams (Philox)
   gnuplot-nox          # plots in reports and benchmarks
+  pybind11-dev python3-dev python3-numpy       # the Python module
+  python3-pytest python3-scipy python3-matplotlib  # its tests, benchmark and example
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

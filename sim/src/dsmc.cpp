@@ -241,27 +241,29 @@ Provenance dsmc_provenance(const DsmcParams& p, const SeriesOptions& opts) {
       .set("T_definition", "T = T_tr/T_tr(0), R = T_rot/T_tr(0), about the mean velocity / angular velocity");
 }
 
-RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts) {
+RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts, const Progress& progress) {
   validate(p);
   validate(opts);
   check_tau_max(opts);
   Dsmc d(p);
-  return run_protocol(d, opts, dsmc_provenance(p, opts).lines(), 0, {}, [](const Dsmc&) {});
+  return run_protocol(d, opts, dsmc_provenance(p, opts).lines(), 0, {}, [](const Dsmc&) {}, progress);
 }
 
-std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas, int threads) {
+std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas, int threads,
+                                         const Progress& progress) {
   validate_replicas(replicas, threads);
   validate(p);
   validate(opts);
   check_tau_max(opts);
   check_run_cost(p.N, p.material.eps, opts.tau_max, replicas);
   detail::check_memory("N", p.N, dsmc_bytes_per_particle, detail::concurrent_replicas(replicas, threads));
+  detail::ReplicaProgress replica_progress(replicas, progress);
   return run_on_replicas<RunResult>(replicas, threads, [&](int k) {
     DsmcParams pk = p;
     pk.stream = p.stream + static_cast<std::uint64_t>(k);
     SeriesOptions o = opts;
     if (replicas > 1 && !opts.dir.empty() && !opts.snapshot_tau.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
-    return run_dsmc(pk, o);
+    return run_dsmc(pk, o, replica_progress.of(k));
   });
 }
 

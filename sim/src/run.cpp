@@ -174,23 +174,14 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
   validate(opts);
   check_run_cost(params.N, params.material.eps, opts.tau_max, replicas);
   detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));
-  std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
-  std::mutex mtx;
+  detail::ReplicaProgress replica_progress(replicas, progress);
   std::vector<SimRunResult> results = run_on_replicas<SimRunResult>(replicas, threads, [&](int k) {
     Params p = params;
     p.stream = params.stream + static_cast<std::uint64_t>(k);
     RunOptions o = opts;
     if (replicas > 1 && !opts.dir.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
-    const auto progress_k = [&](double f) {
-      if (!progress) return;
-      std::lock_guard<std::mutex> lock(mtx);
-      frac[static_cast<std::size_t>(k)] = f;
-      double s = 0;
-      for (double x : frac) s += x;
-      progress(s / replicas);
-    };
     try {
-      return run(p, o, progress_k);
+      return run(p, o, replica_progress.of(k));
     } catch (const RunCollapsed& e) {
       return e.results().front();  // the others run on
     }

@@ -474,4 +474,25 @@ CoolingResult cool(const Material& m, double T0, double R0, std::span<const doub
   return r;
 }
 
+Provenance cooling_provenance(const Material& m, double T0, double R0, const CoolingOptions& o,
+                              const CoolingResult& r) {
+  Provenance meta = Provenance::for_command("cool");
+  meta.material(m)
+      .set("T0", T0)
+      .set("R0", R0)
+      .set("model_requested", std::string(enum_name(o.model)))
+      .set("model", std::string(enum_name(r.model)))
+      .set("model_error_bound", json_number(r.model_error_bound))
+      .set("method", r.model == CoolingModel::smooth ? "exact" : std::string(enum_name(o.method)))
+      .set("rtol", o.rtol)
+      .set("atol_log_variables", o.atol)
+      .set("variables", r.model == CoolingModel::full
+                            ? "s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T); Taylor start at tau = 1e-7/sqrt(T0)"
+                            : "s = ln(1 + sqrt(T0) tau), Y = ln R; T exact (Haff)")
+      .set("steps", r.stats.steps)
+      .set("rhs_evals", r.stats.rhs_evals);
+  if (o.method == OdeMethod::rk4) meta.set("rk4_step", o.rk4_step);
+  return meta;
+}
+
 }  // namespace roughcool

@@ -125,12 +125,13 @@ inline constexpr double dsmc_max_tau = 1e18;
 Provenance dsmc_provenance(const DsmcParams& p, const SeriesOptions& opts);
 
 /// One replica to opts.tau_max on the time grid of tau_grid(opts), with snapshots (sim/snapshot.hpp format) in
-/// opts.dir. Runs are short: there are no checkpoints.
-RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts);
+/// opts.dir. Runs are short: there are no checkpoints. `progress` is called at every grid point.
+RunResult run_dsmc(const DsmcParams& p, const SeriesOptions& opts, const Progress& progress = {});
 
 /// M replicas with stream ids p.stream + 0..M-1 on `threads` threads (0 = all cores); replica k writes snapshots
 /// into dir/replica_k when M > 1. Results come back in replica order: output does not depend on threads.
+/// `progress` gets the mean of the replicas' fractions done.
 std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOptions& opts, int replicas,
-                                         int threads = 0);
+                                         int threads = 0, const Progress& progress = {});
 
 }  // namespace roughcool::sim

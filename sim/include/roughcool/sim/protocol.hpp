@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -179,6 +180,30 @@ void check_memory(const char* name, std::size_t count, double bytes_each, int co
 /// How many replicas run at once on `threads` threads (0 = all cores).
 int concurrent_replicas(int replicas, int threads);
 
+/// The progress of M replicas as one: the mean of their fractions done, passed to `progress` from whichever
+/// replica's thread reports.
+class ReplicaProgress {
+ public:
+  ReplicaProgress(int replicas, const Progress& progress)
+      : done_(static_cast<std::size_t>(replicas), 0.0), progress_(progress) {}
+  /// Replica k's callback; empty when there is nobody to report to.
+  Progress of(int k) {
+    if (!progress_) return {};
+    return [this, k](double f) {
+      std::lock_guard<std::mutex> lock(m_);
+      done_[static_cast<std::size_t>(k)] = f;
+      double s = 0;
+      for (double x : done_) s += x;
+      progress_(s / static_cast<double>(done_.size()));
+    };
+  }
+
+ private:
+  std::vector<double> done_;
+  const Progress& progress_;
+  std::mutex m_;
+};
+
 /// Checkpoint files: 8-byte magic, uint32 version, uint32 0, uint64 payload size, payload, CRC-32 of the payload.
 /// Written atomically without a framed copy of the payload.
 void write_checkpoint(const std::string& path, std::string_view magic, std::uint32_t version,
@@ -243,9 +268,10 @@ class Checkpointer {
 }  // namespace detail
 
 /// Drives `engine` through the stop points of `o` from stop `first_stop` on, appending to `rows` (the rows of
-/// the stops before it). At every synchronisation point: on_sync(engine), progress, and a checkpoint when
-/// `ckpt` is given (checkpointable engines only). Snapshots go to o.dir with `provenance`. An EngineStopped ends
-/// the run early with what was measured (the checkpoint then stays as last written).
+/// the stops before it). At every stop and every synchronisation point: progress; at every synchronisation point
+/// also on_sync(engine) and a checkpoint when `ckpt` is given (checkpointable engines only). Snapshots go to o.dir
+/// with `provenance`. An EngineStopped ends the run early with what was measured (the checkpoint then stays as
+/// last written).
 template <RunEngine E, class OnSync>
 RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& provenance, std::size_t first_stop,
                        std::vector<Row> rows, OnSync&& on_sync, const Progress& progress = {},
@@ -272,6 +298,7 @@ RunResult run_protocol(E& engine, const SeriesOptions& o, const std::string& pro
       }
       const Observables ob = engine.observe();
       if (sp.row) res.rows.push_back({sp.tau, ob.T_tr, ob.T_rot, ob.collisions_per_particle});
+      if (progress) progress(work_fraction(ob.tau, ob.T_tr, o.tau_max));
       if (sp.snap >= 0 && !o.dir.empty()) {
         Snapshot s = engine.snapshot();
         s.tau = sp.tau;

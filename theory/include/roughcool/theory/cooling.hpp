@@ -8,6 +8,7 @@
 #include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/provenance.hpp"
 #include "roughcool/theory/small_mu.hpp"  // haff_temperature, used with the small_mu and smooth models
 
 namespace roughcool {
@@ -72,6 +73,11 @@ inline constexpr std::size_t max_output_times = 1'000'000;
 /// tau = 1e-7/sqrt(T0); see docs/theory.md for why.
 CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
                    const CoolingOptions& o);
+
+/// What made a cooling curve (command "cool"): the material, T0, R0, the model asked for and the one used with
+/// its error bound, the method, tolerances, integration variables and the work done.
+Provenance cooling_provenance(const Material& m, double T0, double R0, const CoolingOptions& o,
+                              const CoolingResult& r);
 
 /// n points log-spaced from tau_min to tau_max (2 <= n <= max_output_times, 0 < tau_min < tau_max).
 std::vector<double> log_spaced(double tau_min, double tau_max, int n);
