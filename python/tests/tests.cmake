@@ -41,7 +41,7 @@ set_tests_properties(python_docs PROPERTIES TIMEOUT 300)
 # `cmake --install` puts an importable package under the prefix.
 add_test(NAME python_install
   COMMAND bash -c "rm -rf \"$1\" && cmake --install \"$2\" --prefix \"$1\" --component python >/dev/null && \
-PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=\"$1/$3\" \"$4\" -c 'import roughcool; print(roughcool.__file__)'"
+cd \"$1\" && PYTHONDONTWRITEBYTECODE=1 PYTHONPATH=\"$1/$3\" \"$4\" -c 'import roughcool; print(roughcool.__file__)'"
           _ ${CMAKE_CURRENT_BINARY_DIR}/install_test ${PROJECT_BINARY_DIR} ${ROUGHCOOL_PYTHON_INSTALL_DIR}
           ${Python3_EXECUTABLE})
 set_tests_properties(python_install PROPERTIES PASS_REGULAR_EXPRESSION "install_test/.*roughcool/__init__.py")
