@@ -29,14 +29,14 @@ message(STATUS "roughcool: Python module for ${Python3_EXECUTABLE} (Python ${Pyt
                "NumPy ${Python3_NumPy_VERSION}, pybind11 ${pybind11_VERSION})")
 
 # The module links the static libraries into a shared object.
-set_target_properties(roughcool_theory roughcool_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(roughcool_theory roughcool_sim roughcool_compare PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 set(roughcool_python_dir ${PROJECT_BINARY_DIR}/python/roughcool)
 pybind11_add_module(roughcool_python MODULE NO_EXTRAS
   src/module.cpp
   src/bind_theory.cpp
   src/bind_sim.cpp)
-target_link_libraries(roughcool_python PRIVATE roughcool::theory roughcool::sim fmt::fmt)
+target_link_libraries(roughcool_python PRIVATE roughcool::theory roughcool::sim roughcool::compare fmt::fmt)
 target_compile_options(roughcool_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 set_target_properties(roughcool_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${roughcool_python_dir})
 

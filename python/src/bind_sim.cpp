@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "common.hpp"
+#include "roughcool/compare/analyze.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
@@ -266,7 +267,46 @@ py::dict read_snapshot_py(const py::object& path) {
   d["collisions"] = s.collisions;
   d["velocity"] = v;
   d["angular_velocity"] = w;
+  // Positions and particle numbers: event-driven snapshots in HDF5; None where the snapshot has none.
+  if (!s.r.empty()) {
+    py::array_t<double> r({n, py::ssize_t{3}});
+    std::copy(s.r.begin(), s.r.end(), r.mutable_data());
+    d["position"] = r;
+  } else {
+    d["position"] = py::none();
+  }
+  py::array_t<std::uint64_t> id(n);
+  for (py::ssize_t i = 0; i < n; ++i)
+    id.mutable_data()[i] = s.id.empty() ? static_cast<std::uint64_t>(i) : s.id[static_cast<std::size_t>(i)];
+  d["id"] = id;
+  d["box_length"] = s.box_length > 0 ? py::object(py::float_(s.box_length)) : py::object(py::none());
+  d["phi"] = s.phi > 0 ? py::object(py::float_(s.phi)) : py::object(py::none());
   d["provenance"] = provenance_lines(s.provenance);
+  return d;
+}
+
+py::dict analyze_py(const py::object& snapshots, const py::object& grid) {
+  std::vector<std::string> files;
+  if (py::isinstance<py::str>(snapshots) || py::hasattr(snapshots, "__fspath__"))
+    files.push_back(py::str(snapshots).cast<std::string>());
+  else
+    for (const auto& f : snapshots) files.push_back(py::str(f).cast<std::string>());
+  if (files.empty()) throw InputError("analyze: give one or more snapshot files");
+  compare::AnalyzeOptions o;
+  // The grid is checked before any file is read: a bad value costs no reading of large files.
+  o.grid = static_cast<int>(count_arg("grid", grid, compare::min_analyze_grid, compare::max_analyze_grid));
+  const nlohmann::ordered_json j = [&] {
+    py::gil_scoped_release release;
+    std::vector<sim::Snapshot> snaps;
+    for (const auto& f : files) snaps.push_back(sim::read_snapshot(f));
+    return compare::analysis_json(compare::analyze_snapshots(snaps, files, o));
+  }();
+  Provenance meta = Provenance::for_command("analyze");
+  meta.set("snapshots", files.size()).set("grid", o.grid);
+  meta.set("method", "moments, KS tests and census of the spins; cell averages and Fourier modes at 2 pi/L "
+                     "(docs/analyze.md)");
+  py::dict d = to_python(j);
+  d["provenance"] = provenance_dict(meta);
   return d;
 }
 
@@ -320,7 +360,18 @@ clustering, non-Gaussian velocities allowed). epoch: collisions per particle bet
 
 Returns a dict: velocity and angular_velocity as (N, 3) arrays in physical units (sqrt(T_tr(0)/m), and
 sqrt(T_tr(0)/m)/a), N, tau, T_tr and T_rot (units of T_tr(0)), q, seed, stream, collisions, and provenance (the
-parameters of the run that wrote it). ValueError naming the file if it is missing, foreign or corrupt.)");
+parameters of the run that wrote it); event-driven snapshots also position ((N, 3), units of the diameter, in
+[0, box_length)), box_length and phi (None for DSMC); id, the particle number of each row. HDF5 files and the binary
+format of earlier versions are read. ValueError naming the file if it is missing, foreign or corrupt.)");
+
+  m.def("analyze", &analyze_py, py::arg("snapshots"), py::kw_only(), py::arg("grid") = compare::AnalyzeOptions{}.grid,
+        R"(What snapshots say about the homogeneous cooling state, like `roughcool analyze --json` (docs/analyze.md).
+
+snapshots: one file or a list of files of one run. grid: cells per side of the spatial analysis, in [2, 100].
+Returns a dict: velocity statistics (kurtosis, Sonine a20, a02, a11, <P2>), the ln|omega| distribution with KS
+tests against a log-normal and a Maxwellian, the fast-spinner census and the persistence of the top spinners, and
+with positions the spatial structure (flow energy, modes at 2 pi/L, cell density variance, homogeneity); several
+snapshots give means with standard errors (<name>_se); "snapshots" lists the files with their tau; provenance.)");
 }
 
 }  // namespace roughcool::python
