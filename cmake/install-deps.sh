@@ -17,6 +17,8 @@ packages=(
   libhdf5-dev          # snapshots in HDF5 (C API)
   python3-h5py         # the test of the documented h5py example
   libopenmpi-dev openmpi-bin  # sweeps under mpirun (optional: without them sweeps run serially)
+  pybind11-dev python3-dev python3-numpy       # the Python module
+  python3-pytest python3-scipy python3-matplotlib  # its tests, benchmark and example
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

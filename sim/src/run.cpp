@@ -189,22 +189,13 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
       if (s.tau() > opts.tau_max)
         throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", s.tau()), opts.tau_max);
     }
-  std::vector<double> frac(static_cast<std::size_t>(replicas), 0.0);
-  std::mutex mtx;
+  detail::ReplicaProgress replica_progress(replicas, progress);
   std::vector<SimRunResult> results = run_on_replicas<SimRunResult>(replicas, threads, [&](int k) {
     const Params p = replica_params(k);
     RunOptions o = opts;
     if (replicas > 1 && !opts.dir.empty()) o.dir = detail::make_replica_dir(opts.dir, k);
-    const auto progress_k = [&](double f) {
-      if (!progress) return;
-      std::lock_guard<std::mutex> lock(mtx);
-      frac[static_cast<std::size_t>(k)] = f;
-      double s = 0;
-      for (double x : frac) s += x;
-      progress(s / replicas);
-    };
     try {
-      return run(p, o, progress_k);
+      return run(p, o, replica_progress.of(k));
     } catch (const RunCollapsed& e) {
       return e.results().front();  // the others run on
     }
