@@ -14,6 +14,8 @@ packages=(
   catch2               # tests (v2.13)
   librandom123-dev     # counter-based RNG streams (Philox)
   gnuplot-nox          # plots in reports and benchmarks
+  clang                # fuzz targets (Clang 14 on Debian 12, matching libFuzzer 14)
+  libfuzzer-14-dev     # libFuzzer for Clang 14
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

@@ -80,3 +80,6 @@ set_tests_properties(cli_output PROPERTIES TIMEOUT 60)
 add_test(NAME cli_dsmc COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_dsmc.cmake)
 set_tests_properties(cli_dsmc PROPERTIES TIMEOUT 120)
+
+# Fuzz targets and the replay of their corpus (tests/fuzz).
+add_subdirectory(fuzz)

@@ -1,5 +1,6 @@
 // Checkpoint I/O of the event-driven engine: its state at a synchronisation point, as appended to the payload of
 // a checkpoint file (framing: protocol.hpp). Everything after a synchronisation point is a function of this.
+#include <cmath>
 #include <stdexcept>
 
 #include "byte_codec.hpp"
@@ -72,6 +73,36 @@ void Engine::load_state(const std::string& s, std::size_t& pos) {
   }
   for (const auto& b : s_.body)
     if (b.t != 0) throw InputError("checkpoint was not taken at a synchronisation point");
+  // What the engine relies on and a checkpoint with a valid checksum can still get wrong (written by another
+  // program, or edited): finite numbers, each sphere inside its cell, a positive velocity scale and energy.
+  const auto finite = [](const double* x, int n) {
+    for (int k = 0; k < n; ++k)
+      if (!std::isfinite(x[k])) return false;
+    return true;
+  };
+  const double scalars[] = {S_, tphys0_, E_ref_, E_book_, T_tr_epoch_, last_energy_error_};
+  if (!finite(scalars, 6) || !(S_ > 0) || !(tphys0_ >= 0) || !(E_ref_ > 0) || !(T_tr_epoch_ >= 0))
+    throw InputError("checkpoint holds an invalid scale, time or energy");
+  // Rounding at a face crossing can leave a sphere a few ulps outside its cell.
+  const double slack = 1e-9 * grid_.L;
+  for (std::size_t i = 0; i < s_.N; ++i) {
+    const Body& b = s_.body[i];
+    if (!finite(b.r, 3) || !finite(b.v, 3) || !finite(s_.w[i].data(), 3))
+      throw InputError("checkpoint holds a non-finite position or velocity");
+    for (int d = 0; d < 3; ++d) {
+      const double lo = s_.slot[i].cc[d] * grid_.cw;
+      if (!(b.r[d] >= lo - slack && b.r[d] <= lo + grid_.cw + slack))
+        throw InputError("checkpoint holds a sphere outside its cell");
+    }
+  }
+  // Checkpoints are taken after the switch, which sets T_tr(0) = 1 (E_ref = 3N/2, no spin). Collisions do not
+  // add energy, so the physical energy E / S^2 never exceeds E_ref: a state hotter than that (whose run could take
+  // without end) is not one a run wrote.
+  const double E = s_.kinetic_energy(inertia_), E_start = 1.5 * static_cast<double>(N);
+  if (!(std::abs(E_ref_ - E_start) <= 1e-9 * E_start)) throw InputError("checkpoint holds an invalid reference energy");
+  if (!(E <= E_ref_ * S_ * S_ * (1 + 1e-6))) throw InputError("checkpoint holds more energy than the run started with");
+  for (const double t : step_.tau_last())
+    if (std::isnan(t)) throw InputError("checkpoint holds an invalid collision time");
   step_.set_rule(switched_, S_);
   s_.t_now = 0;
   epoch_collisions_ = 0;

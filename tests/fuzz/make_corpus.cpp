@@ -1,0 +1,96 @@
+// Writes the seed corpus of the fuzz targets with the code itself: valid snapshots and checkpoints, and option
+// values in and out of range. Usage: fuzz_make_corpus DIR (writes DIR/<target>/seed_*). The committed corpus in
+// tests/fuzz/corpus was made by it.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "checkpoint_runs.hpp"
+#include "roughcool/sim/run.hpp"
+#include "roughcool/sim/snapshot.hpp"
+
+namespace fs = std::filesystem;
+using namespace roughcool;
+
+namespace {
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void write_all(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary) << bytes;
+}
+
+void snapshots(const fs::path& out) {
+  sim::Snapshot s;
+  s.N = 2;
+  s.tau = 1.5;
+  s.scale = 2.0;
+  s.T_tr = 0.5;
+  s.T_rot = 0.25;
+  s.seed = 3;
+  s.stream = 1;
+  s.collisions = 40;
+  s.v = {0.1, -0.2, 0.3, -0.1, 0.2, -0.3};
+  s.w = {1.0, 0.0, -1.0, 0.5, 0.5, -0.5};
+  s.provenance = "program: roughcool\nmodel: fuzz seed\n";
+  sim::write_snapshot((out / "seed_provenance").string(), s);
+  s.provenance.clear();
+  sim::write_snapshot((out / "seed_no_provenance").string(), s);
+}
+
+// Checkpoints of the run in checkpoint_runs.hpp, taken at its first, a middle and its last synchronisation
+// point; for the checkpoint target prefixed by the byte that selects the run.
+void checkpoints(const fs::path& file_out, const fs::path& run_out, const fs::path& work) {
+  for (const bool tc_model : {false, true}) {
+    fs::remove_all(work);
+    fs::create_directories(work);
+    sim::RunOptions o = fuzz::checkpoint_options(work.string());
+    o.checkpoint_seconds = 0;  // at every synchronisation point
+    std::vector<std::string> taken;
+    o.on_checkpoint = [&](const sim::Params&, const std::vector<sim::Row>&) {
+      taken.push_back(read_all(work / "checkpoint.bin"));
+    };
+    sim::run(fuzz::checkpoint_params(tc_model), o);
+    if (taken.size() < 3) throw std::runtime_error("fuzz_make_corpus: the run took fewer than 3 checkpoints");
+    const std::vector<std::size_t> picks = {0, taken.size() / 2, taken.size() - 1};
+    for (std::size_t k = 0; k < picks.size(); ++k) {
+      const std::string name = std::string(tc_model ? "seed_tc_" : "seed_") + std::to_string(k);
+      write_all(run_out / name, std::string(1, tc_model ? '\1' : '\0') + taken[picks[k]]);
+      if (!tc_model) write_all(file_out / name, taken[picks[k]]);
+    }
+  }
+  fs::remove_all(work);
+}
+
+void option_values(const fs::path& out) {
+  // First byte: the option (index into the target's list), then the text.
+  const std::vector<std::pair<int, std::string>> values = {
+      {0, "0.9"}, {0, "1.5"}, {0, "nan"}, {0, ""},   {1, "inf"},  {1, "-0"},   {2, "-1"},       {3, "0.25"},
+      {4, "0.4"}, {5, "1e-3"}, {6, "1e6"}, {6, "0x1p3"}, {7, "61"}, {7, "1e3"}, {7, "-5"}, {8, "3250"},
+      {8, "2.5"}, {9, "18446744073709551615"}, {9, "18446744073709551616"}, {9, "-1"}};
+  int k = 0;
+  for (const auto& [option, text] : values)
+    write_all(out / ("seed_" + std::to_string(k++)), std::string(1, static_cast<char>(option)) + text);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fuzz_make_corpus DIR\n");
+    return 2;
+  }
+  const fs::path dir = argv[1];
+  for (const char* t : {"snapshot", "checkpoint_file", "checkpoint", "cli_numbers"}) fs::create_directories(dir / t);
+  snapshots(dir / "snapshot");
+  checkpoints(dir / "checkpoint_file", dir / "checkpoint", dir / "work");
+  option_values(dir / "cli_numbers");
+  std::printf("corpus written to %s\n", dir.string().c_str());
+  return 0;
+}
