@@ -3,6 +3,7 @@
 #include "roughcool/compare/report.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -85,4 +86,37 @@ TEST_CASE("report: a simulation parameter out of range is refused before the out
   c.phi = 0.9;  // above the densest simple-cubic lattice start (pi/6)
   CHECK_THROWS_AS(compare::Report(c), InvalidParameter);
   CHECK_FALSE(std::filesystem::exists(c.out_dir));
+}
+
+TEST_CASE("report: the scenes carry the materials of the paper's figure captions") {
+  // Fig. 2: eps = 0.9, mu = 0.5, beta0 = 0.5; Fig. 3: 0.3, 0.2, 0.5; Fig. 8 (cellulose acetate): 0.87, 0.25, 0.43.
+  const auto check = [](compare::Scene s, double eps, double mu, double beta0) {
+    const Material m = compare::scene_material(s);
+    CHECK(m.eps == eps);
+    CHECK(m.mu == mu);
+    CHECK(m.beta0 == beta0);
+    CHECK(m.beta_min == -1.0);
+    CHECK(m.q == 0.4);
+  };
+  check(compare::Scene::fig2, 0.9, 0.5, 0.5);
+  check(compare::Scene::fig3, 0.3, 0.2, 0.5);
+  check(compare::Scene::fig8, 0.87, 0.25, 0.43);
+  CHECK(enum_names<compare::Scene>().size() == 3);
+  CHECK(parse_enum<compare::Scene>("fig8") == compare::Scene::fig8);
+}
+
+TEST_CASE("report: the two readings of the paper's density and what a run records of its packing fraction") {
+  // Sec. 3.2: rho = (4 pi/3) a^3 N/V = 0.101. Packing fraction phi = (pi/6) d^3 N/V. With a = d: phi = rho/8;
+  // with a = d/2 (a radius): (4 pi/3)(d/2)^3 = (pi/6) d^3, so phi = rho.
+  const double rho = 0.101;
+  const double per_sphere_diameter = (4 * M_PI / 3) / (M_PI / 6);  // rho / phi when a is the diameter
+  CHECK(compare::paper_packing_fraction(compare::PaperDensity::diameter) == Approx(rho / per_sphere_diameter));
+  CHECK(compare::paper_packing_fraction(compare::PaperDensity::radius) == Approx(rho));
+  CHECK(parse_enum<compare::PaperDensity>("radius") == compare::PaperDensity::radius);
+  CHECK(enum_names<compare::PaperDensity>().size() == 2);
+  // The report's default is the paper's own definition of a (the diameter), and its provenance says so.
+  CHECK(compare::ReportConfig{}.phi == compare::paper_packing_fraction(compare::PaperDensity::diameter));
+  CHECK_THAT(compare::describe_packing_fraction(0.012625), Catch::Matchers::Contains("a the diameter"));
+  CHECK_THAT(compare::describe_packing_fraction(0.101), Catch::Matchers::Contains("a the radius"));
+  CHECK_THAT(compare::describe_packing_fraction(0.05), Catch::Matchers::Contains("chosen"));
 }
