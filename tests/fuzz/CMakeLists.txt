@@ -42,6 +42,7 @@ function(roughcool_fuzz_target name)
 endfunction()
 
 roughcool_fuzz_target(snapshot LIBS roughcool::sim)
+roughcool_fuzz_target(snapshot_hdf5 LIBS roughcool::sim)
 roughcool_fuzz_target(checkpoint_file LIBS roughcool::sim)
 roughcool_fuzz_target(checkpoint LIBS roughcool::sim)
 # The option parsing of the command line, compiled from its source (apps/ is a program, not a library).

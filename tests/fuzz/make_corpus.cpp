@@ -1,4 +1,4 @@
-// Writes the seed corpus of the fuzz targets with the code itself: valid snapshots and checkpoints, and option
+// Writes the seed corpus of the fuzz targets with the code itself: valid snapshots (both formats) and checkpoints, and option
 // values in and out of range. Usage: fuzz_make_corpus DIR (writes DIR/<target>/seed_*). The committed corpus in
 // tests/fuzz/corpus was made by it.
 #include <cstdio>
@@ -12,6 +12,7 @@
 #include "checkpoint_runs.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
+#include "roughcool/sim/snapshot_hdf5.hpp"
 
 namespace fs = std::filesystem;
 using namespace roughcool;
@@ -26,7 +27,10 @@ void write_all(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
 }
 
-void snapshots(const fs::path& out) {
+// Snapshots in both formats: the binary one (with and without provenance) and HDF5 (with positions, as the
+// event-driven simulation writes them, and without, as DSMC does), for the snapshot target; the HDF5 ones also
+// for the HDF5 target.
+void snapshots(const fs::path& out, const fs::path& hdf5_out) {
   sim::Snapshot s;
   s.N = 2;
   s.tau = 1.5;
@@ -42,6 +46,15 @@ void snapshots(const fs::path& out) {
   sim::write_snapshot((out / "seed_provenance").string(), s);
   s.provenance.clear();
   sim::write_snapshot((out / "seed_no_provenance").string(), s);
+  s.provenance = "program: roughcool\nmodel: fuzz seed\nN: 2\n";
+  s.id = {1, 0};
+  sim::write_snapshot_hdf5((out / "seed_hdf5_no_positions").string(), s);
+  sim::write_snapshot_hdf5((hdf5_out / "seed_no_positions").string(), s);
+  s.r = {0.5, 1.0, 1.5, 2.5, 3.0, 0.25};
+  s.box_length = 4.0;
+  s.phi = 0.1;
+  sim::write_snapshot_hdf5((out / "seed_hdf5_positions").string(), s);
+  sim::write_snapshot_hdf5((hdf5_out / "seed_positions").string(), s);
 }
 
 // Checkpoints of the run in checkpoint_runs.hpp, taken at its first, a middle and its last synchronisation
@@ -87,8 +100,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path dir = argv[1];
-  for (const char* t : {"snapshot", "checkpoint_file", "checkpoint", "cli_numbers"}) fs::create_directories(dir / t);
-  snapshots(dir / "snapshot");
+  for (const char* t : {"snapshot", "snapshot_hdf5", "checkpoint_file", "checkpoint", "cli_numbers"}) fs::create_directories(dir / t);
+  snapshots(dir / "snapshot", dir / "snapshot_hdf5");
   checkpoints(dir / "checkpoint_file", dir / "checkpoint", dir / "work");
   option_values(dir / "cli_numbers");
   std::printf("corpus written to %s\n", dir.string().c_str());
