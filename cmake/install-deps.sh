@@ -19,6 +19,8 @@ packages=(
   libopenmpi-dev openmpi-bin  # sweeps under mpirun (optional: without them sweeps run serially)
   pybind11-dev python3-dev python3-numpy       # the Python module
   python3-pytest python3-scipy python3-matplotlib  # its tests, benchmark and example
+  clang                # fuzz targets (Clang 14 on Debian 12, matching libFuzzer 14)
+  libfuzzer-14-dev     # libFuzzer for Clang 14
 )
 export DEBIAN_FRONTEND=noninteractive
 apt-get update -qq

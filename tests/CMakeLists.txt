@@ -77,3 +77,5 @@ roughcool_add_test(test_analyze SOURCES test_analyze.cpp LIBS roughcool::compare
 roughcool_add_test(test_protocol SOURCES test_protocol.cpp LIBS roughcool::sim)
 roughcool_add_test(test_dsmc SOURCES test_dsmc.cpp LIBS roughcool::sim)
 
+# Fuzz targets and the replay of their corpus (tests/fuzz).
+add_subdirectory(fuzz)
