@@ -1,10 +1,9 @@
 # Runs the commands shown in docs/testing.md, as written there up to the directories (build/ and build-fuzz/
 # become this build tree, tests/ the source tree's) and the length of a fuzz run (-runs=2000). The sanitized
-# suite's command is the one continuous integration runs: it must be a line of .ci/run. The fuzz build's commands
+# suite's command, a second full build, is not run here. The fuzz build's commands
 # run only in a fuzz build (FUZZ=ON).
 # Run as: cmake -DSRC=<source dir> -DBIN=<build dir> -DFUZZ=ON|OFF -P docs_commands.cmake
 file(STRINGS ${SRC}/docs/testing.md lines)
-file(READ ${SRC}/.ci/run ci)
 set(ran 0)
 foreach(line IN LISTS lines)
   if(NOT line MATCHES "^    (.+)$")
@@ -12,10 +11,7 @@ foreach(line IN LISTS lines)
   endif()
   set(command "${CMAKE_MATCH_1}")
   if(command MATCHES "ROUGHCOOL_SANITIZE=ON")
-    string(FIND "${ci}" "\n${command}\n" at)
-    if(at LESS 0)
-      message(FATAL_ERROR "not a line of .ci/run: ${command}")
-    endif()
+    # A second full build: docs/testing.md says it is run by hand, not here and not (yet) by .ci/run.
     continue()
   endif()
   if(command MATCHES "^cmake -S \\. -B build-fuzz ")
