@@ -22,6 +22,7 @@ struct CoolArgs : CommandArgs {
   TimeGridOptions grid;
   CoolingOptions cooling;
   PlotOptions plot;
+  bool rtol_given = false;
 };
 
 struct CoolResult {
@@ -36,6 +37,9 @@ CoolResult run_cool(const CoolArgs& a) {
   a.plot.check();
   // T0, R0, the tolerances and the times are checked by the library (cool, log_spaced), once.
   const CoolingOptions& o = a.cooling;
+  // rk4 takes fixed steps: a tolerance would not be met, so asking for one is refused rather than ignored.
+  if (a.rtol_given && o.method == OdeMethod::rk4)
+    throw InputError("--rtol: not used with --method rk4, whose accuracy is set by its fixed step --rk4-step");
   const std::vector<double> taus = a.tau.empty() ? a.grid.grid() : a.tau;
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -105,7 +109,15 @@ void add_cool_options(CLI::App& cmd, CoolArgs& a) {
   // The explicit times and the grid are two ways of giving the same thing: both at once is refused.
   for (CLI::Option* grid_option : args->grid.add_to(*c)) tau->excludes(grid_option);
   add_enum_option(*c, "--method", args->cooling.method, "integrator");
-  c->add_option("--rtol", args->cooling.rtol, "requested relative accuracy of T and R, in [1e-15, 0.5]")->capture_default_str();
+  std::string floors;
+  for (OdeMethod method : all_ode_methods)
+    if (method != OdeMethod::rk4) floors += fmt::format("{}{} {:g}", floors.empty() ? "" : ", ", enum_name(method), min_rtol(method));
+  c->add_option("--rtol", args->cooling.rtol,
+                fmt::format("requested relative accuracy of T and R, in [floor, 0.5], the floor set by what each method "
+                            "delivers: {}; not with rk4 (fixed step: --rk4-step)",
+                            floors))
+      ->capture_default_str()
+      ->each([args](const std::string&) { args->rtol_given = true; });
   c->add_option("--atol", args->cooling.atol,
                 "local absolute tolerance on ln T and ln(R/T), i.e. a per-step relative tolerance of T and R; "
                 "0 = derived from --rtol (calibrated per method so that the global error stays below --rtol)")

@@ -50,7 +50,9 @@ void add_fig7_options(CLI::App& c, Fig7Args& a) {
   a.material.add_to(c, material_all & ~material_mu);
   c.add_option("--mu-list", a.mus, "friction coefficients, comma separated ('inf' allowed)")->delimiter(',');
   a.grid.add_to(c);
-  c.add_option("--rtol", a.rtol, "relative accuracy of T and R, in [1e-15, 0.5]")->capture_default_str();
+  c.add_option("--rtol", a.rtol,
+               fmt::format("relative accuracy of T and R (gsl-rk8pd), in [{:g}, 0.5]", min_rtol(OdeMethod::gsl_rk8pd)))
+      ->capture_default_str();
   a.output.add_to(c);
   a.plot.add_to(c, "T and R against tau for each mu (log-log, Fig. 7)");
 }

@@ -45,7 +45,7 @@ TEST_CASE("cooling: smooth spheres follow Haff's law to 1e-10 out to tau = 1e8, 
   for (OdeMethod method : all_ode_methods) {
     for (double R0 : {0.0, 0.7}) {
       INFO(enum_name(method) << " R0 = " << R0);
-      const auto r = cool(smooth, 1.0, R0, taus, opts(method, 1e-11));
+      const auto r = cool(smooth, 1.0, R0, taus, opts(method, std::max(1e-11, min_rtol(method))));
       double err = 0, errR = 0;
       for (const auto& p : r.points) {
         err = std::max(err, std::abs(p.T / haff_temperature(0.9, 1.0, p.tau) - 1));
@@ -97,7 +97,7 @@ TEST_CASE("cooling: at mu = inf the ratio R/T converges to Eq. (24)") {
                      ((1 - m.eps * m.eps) / 4 + e0 * e0 * (1 - q * q) / (q * q) - e0 * (1 - q) / q);
     const double k_expected = X + std::sqrt(X * X + 1);
     const std::vector<double> taus{1e8, 1e10, 1e12};
-    const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 1e-11));
+    const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 2e-11));
     CHECK(r.points.back().R / r.points.back().T == Approx(k_expected).epsilon(1e-9));
   }
 }
@@ -106,7 +106,7 @@ TEST_CASE("cooling: rk4 shows order 4 on the full equations") {
   // Error against a tight cvode-bdf reference; halving the step divides it by 2^4 = 16.
   const Material m{0.9, 0.5, 0.5, -1, 0.4};
   const std::vector<double> taus{1.0, 10.0, 1e3, 1e5};
-  const auto ref = cool(m, 1.0, 0.3, taus, opts(OdeMethod::cvode_bdf, 1e-14));
+  const auto ref = cool(m, 1.0, 0.3, taus, opts(OdeMethod::gsl_rk8pd, 1e-13));
   std::vector<double> errors;
   for (double h : {0.2, 0.1, 0.05}) {
     auto o = opts(OdeMethod::rk4, 1e-6);
@@ -120,7 +120,7 @@ TEST_CASE("cooling: rk4 shows order 4 on the full equations") {
   }
 }
 
-TEST_CASE("cooling: every adaptive method meets its tolerance against another method at 1e-14") {
+TEST_CASE("cooling: every adaptive method meets its tolerance against another method at its tightest") {
   // Fig. 2 (rough phase), Fig. 3 (smooth phase: R/T grows like tau^2) and an intermediate-phase start with spin.
   struct Scene {
     Material m;
@@ -132,15 +132,15 @@ TEST_CASE("cooling: every adaptive method meets its tolerance against another me
                                   {{0.3, 0.2, 0.5, -0.9, 0.4}, 0.0}};
   const auto taus = log_spaced(1e-2, 1e8, 31);
   for (const auto& sc : scenes) {
-    const auto ref_bdf = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::cvode_bdf, 1e-14));
-    const auto ref_rk8 = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::gsl_rk8pd, 1e-14));
+    const auto ref_adams = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::cvode_adams, 1e-12));
+    const auto ref_rk8 = cool(sc.m, 1.0, sc.R0, taus, opts(OdeMethod::gsl_rk8pd, 1e-13));
     // the two references agree with each other far below the tolerances tested
-    const double ref_diff = max_rel_error(ref_bdf, ref_rk8);
+    const double ref_diff = max_rel_error(ref_adams, ref_rk8);
     INFO("references differ by " << ref_diff);
     CHECK(ref_diff <= 1e-11);
     for (OdeMethod method :
          {OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_rk8pd, OdeMethod::gsl_msbdf}) {
-      const auto& ref = method == OdeMethod::gsl_rk8pd ? ref_bdf : ref_rk8;
+      const auto& ref = method == OdeMethod::gsl_rk8pd ? ref_adams : ref_rk8;
       for (double rtol : {1e-6, 1e-8, 1e-10}) {
         INFO(enum_name(method) << " rtol " << rtol << " eps " << sc.m.eps);
         CHECK(max_rel_error(cool(sc.m, 1.0, sc.R0, taus, opts(method, rtol)), ref) <= rtol);
@@ -157,7 +157,7 @@ TEST_CASE("cooling: at small mu R approaches its plateau like 1/tau with the coe
                      (std::pow(1 - m.eps * m.eps, 2) * (1 + m.q));
   const double tau = 1e7;
   const std::vector<double> taus{tau, 2 * tau, 4 * tau};
-  const auto r = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-13));
+  const auto r = cool(m, 1.0, 1.0, taus, opts(OdeMethod::gsl_rk8pd, 1e-13));
   const double f1 = std::sqrt(r.points[0].R), f2 = std::sqrt(r.points[1].R), f4 = std::sqrt(r.points[2].R);
   // for c + C/tau the successive differences halve
   CHECK((f1 - f2) / (f2 - f4) == Approx(2.0).epsilon(1e-4));
@@ -173,8 +173,8 @@ TEST_CASE("cooling: T0 scaling - hard spheres have no intrinsic energy scale") {
   const std::vector<double> taus{0.01, 1.0, 100.0, 1e4};
   std::vector<double> scaled;
   for (double t : taus) scaled.push_back(std::sqrt(T0) * t);
-  const auto a = cool(m, T0, 3.0 * T0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
-  const auto b = cool(m, 1.0, 3.0, scaled, opts(OdeMethod::cvode_bdf, 1e-12));
+  const auto a = cool(m, T0, 3.0 * T0, taus, opts(OdeMethod::cvode_bdf, 2e-11));
+  const auto b = cool(m, 1.0, 3.0, scaled, opts(OdeMethod::cvode_bdf, 2e-11));
   for (std::size_t i = 0; i < taus.size(); ++i) {
     CHECK(a.points[i].T / T0 == Approx(b.points[i].T).epsilon(1e-10));
     CHECK(a.points[i].R / T0 == Approx(b.points[i].R).epsilon(1e-10));
@@ -185,7 +185,7 @@ TEST_CASE("cooling: R0 = 0 exactly starts the rotation at the rate of Eq. (18)")
   // for tiny tau, R = a_R(0) tau (T0 = 1); compare with the integrated curve at tau where the series is not used
   const Material m{0.9, 0.5, 0.5, -1, 0.4};
   const std::vector<double> taus{0.0, 1e-9, 1e-5};
-  const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+  const auto r = cool(m, 1.0, 0.0, taus, opts(OdeMethod::gsl_rk8pd, 1e-12));
   CHECK(r.points[0].R == 0.0);
   // d^2R/dtau^2 is O(1), so R(1e-5)/1e-5 differs from R'(0) by O(1e-5)
   const double slope = r.points[2].R / 1e-5;
@@ -209,7 +209,7 @@ TEST_CASE("cooling: auto picks the cheapest model whose error bound meets the to
     const Material m{0.3, 1e-9, 0.5, -1, 0.4};
     const auto r = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-6, CoolingModel::automatic));
     CHECK(r.model != CoolingModel::full);
-    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::gsl_rk8pd, 1e-12));
     CHECK(max_rel_error(r, full) <= r.model_error_bound + 1e-11);
     CHECK(r.model_error_bound <= 1e-6);
   }
@@ -220,7 +220,7 @@ TEST_CASE("cooling: auto picks the cheapest model whose error bound meets the to
     const Material m{0.3, 0.01, 0.5, -1, 0.4};
     auto o = opts(OdeMethod::cvode_bdf, 1e-10, CoolingModel::small_mu);
     const auto r = cool(m, 1.0, 1.0, taus, o);
-    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::cvode_bdf, 1e-12));
+    const auto full = cool(m, 1.0, 1.0, taus, opts(OdeMethod::gsl_rk8pd, 1e-12));
     CHECK(max_rel_error(r, full) <= r.model_error_bound);
   }
 }
@@ -384,18 +384,48 @@ TEST_CASE("cooling: a refused tiny T0 or mu comes with the range that runs, and 
   CHECK_NOTHROW(cool({0.9, 1e-200, 0.5, -1, 0.4}, 1.0, 0.5, early, {}));  // spin given, nothing to make
 }
 
-TEST_CASE("cooling: rtol outside [1e-15, 0.5] is refused, not silently clamped") {
-  // Regression: rtol = 1e-20 was accepted and run at 1e-15.
+TEST_CASE("cooling: rtol below the floor of its method or above 0.5 is refused, not silently clamped") {
+  // Regression: rtol = 1e-20 was accepted and run at 1e-15; 1e-14 was accepted by cvode-bdf and gsl-msbdf, which
+  // reach ~1.5e-12, and cvode-adams at 1e-14 ran out of steps after 15 s in the conservative limit to tau = 1e100.
   const Material m{0.9, 0.5, 0.5, -1, 0.4};
   const std::vector<double> taus{1.0, 10.0};
   for (double rtol : {1e-20, 9.9e-16, 0.51}) {
     CoolingOptions o;
     o.rtol = rtol;
-    CHECK_THROWS_WITH(cool(m, 1.0, 0.0, taus, o), Catch::Contains("allowed [1e-15, 0.5]"));
+    CHECK_THROWS_WITH(cool(m, 1.0, 0.0, taus, o), Catch::Contains("allowed [1e-13, 0.5] with method gsl-rk8pd"));
+  }
+  for (OdeMethod method : all_ode_methods) {
+    INFO(enum_name(method));
+    CoolingOptions o;
+    o.method = method;
+    o.rtol = min_rtol(method);
+    CHECK_NOTHROW(cool(m, 1.0, 0.0, taus, o));
+    o.rtol = 0.9 * min_rtol(method);
+    CHECK_THROWS_WITH(cool(m, 1.0, 0.0, taus, o), Catch::Contains("rtol"));
   }
   CoolingOptions o;
-  o.rtol = 1e-15;
-  CHECK_NOTHROW(cool(m, 1.0, 0.0, taus, o));
+  o.method = OdeMethod::cvode_bdf;
+  o.rtol = 1e-14;
+  CHECK_THROWS_WITH(cool(m, 1.0, 0.0, taus, o), Catch::Contains("allowed [2e-11, 0.5] with method cvode-bdf (gsl-rk8pd reaches 1e-13)"));
+}
+
+TEST_CASE("cooling: each method meets its tightest rtol against the closed forms") {
+  // The floors of min_rtol() are measured, so check them against routes that do not use the integrators: Haff's law
+  // for smooth spheres (R constant) and the conservative limit in closed form (eps = 1, mu = inf, beta0 = 1).
+  const Material smooth{0.9, 0.0, 0.5, -1.0, 0.4};
+  const Material conservative{1.0, infinity, 1.0, -1.0, 0.4};
+  const ConservativeExact exact{0.4, 1.0, 0.0};
+  for (OdeMethod method : {OdeMethod::cvode_bdf, OdeMethod::cvode_adams, OdeMethod::gsl_rk8pd, OdeMethod::gsl_msbdf}) {
+    INFO(enum_name(method));
+    const auto o = opts(method, min_rtol(method));
+    double err = 0;
+    for (const auto& p : cool(smooth, 1.0, 0.7, log_spaced(1e-3, 1e8, 61), o).points)
+      err = std::max({err, std::abs(p.T / haff_temperature(0.9, 1.0, p.tau) - 1), std::abs(p.R / 0.7 - 1)});
+    for (double tau_max : {1e8, 1e100})
+      for (const auto& p : cool(conservative, 1.0, 0.0, log_spaced(0.1, tau_max, 61), o).points)
+        err = std::max({err, std::abs(p.T / exact.T(p.tau) - 1), std::abs(p.R / exact.R(p.tau) - 1)});
+    CHECK(err <= min_rtol(method));
+  }
 }
 
 TEST_CASE("cooling: a rotational reservoir up to R0 = 1e30 T0 is integrated, beyond it R0 is refused by name") {

@@ -35,7 +35,7 @@ TEST_CASE("small_mu: Eq. (22) follows from Eqs. (20)-(21) and matches the full e
   const double C = small_mu_plateau_coefficient(m);
   CHECK(C == Approx(32 * small_mu_K(m) * std::sqrt(m.q) / std::pow(1 - m.eps * m.eps, 2)).epsilon(1e-14));
   CoolingOptions o;
-  o.method = OdeMethod::cvode_bdf;
+  o.method = OdeMethod::gsl_rk8pd;
   o.rtol = 1e-13;
   const std::vector<double> taus{1e7, 2e7};
   const auto r = cool(m, 1.0, 1.0, taus, o);

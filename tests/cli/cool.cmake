@@ -30,7 +30,13 @@ roughcool_cli_test(cool_grid_value_shortest 0 "^0\\.005,[0-9]" cool --tau 0.005,
 # A file that cannot be written was reported without the operating system's reason.
 roughcool_cli_test(cool_unwritable_output_names_reason 2 "cannot write output file '/nonexistent-dir/x.csv': No such file or directory" cool --points 3 -o /nonexistent-dir/x.csv)
 # rtol was [1e-15, 0.5] here and (0, 1) in the library: the library's range is the one.
-roughcool_cli_test(cool_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\[1e-15, 0.5\\]" cool --rtol 1)
+roughcool_cli_test(cool_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\[1e-13, 0.5\\] with method gsl-rk8pd" cool --rtol 1)
+# cvode-bdf reaches 1.7e-12 at best: rtol 1e-14 was accepted and missed by a factor 170.
+roughcool_cli_test(cool_rtol_below_method_floor_refused 2 "--rtol: rtol = 1e-14 is out of range: allowed \\[2e-11, 0.5\\] with method cvode-bdf \\(gsl-rk8pd reaches 1e-13\\)" cool --method cvode-bdf --rtol 1e-14)
+# cvode-adams at rtol 1e-14 in the conservative limit ran out of steps after 15 s (exit 1).
+roughcool_cli_test(cool_adams_tight_rtol_refused_up_front 2 "allowed \\[1e-12, 0.5\\] with method cvode-adams" cool --eps 1 --mu inf --beta0 1 --method cvode-adams --rtol 1e-14 --tau-max 1e100)
+# rk4 takes fixed steps and ignored --rtol silently.
+roughcool_cli_test(cool_rtol_with_rk4_refused 2 "--rtol: not used with --method rk4, whose accuracy is set by its fixed step --rk4-step" cool --method rk4 --rtol 1e-8)
 # An empty item in --tau (also in the --tau=LIST form) was dropped silently.
 roughcool_cli_test(cool_tau_empty_list_item_refused 2 "--tau: an empty item in the list '1,,2' is not allowed" cool --tau=1,,2)
 # The conservative limit (eps = 1, mu = inf, beta0 = 1): T + R conserved, equipartition T = R = 1/2, at any tau.

@@ -5,7 +5,7 @@ roughcool_cli_test(fig7_no_single_mu 2 "--mu" fig7 --mu 0.5)
 # An empty value was read as 0 (exit 0): it must be refused, naming the option.
 roughcool_cli_test(fig7_empty_mu_list_refused 2 "--mu-list: an empty value is not allowed" fig7 --mu-list <empty>)
 # rtol was [1e-15, 0.5] here and (0, 1) in the library: the library's range is the one.
-roughcool_cli_test(fig7_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\[1e-15, 0.5\\]" fig7 --rtol 1 --points 3)
+roughcool_cli_test(fig7_rtol_range_is_the_library_one 2 "--rtol: rtol = 1 is out of range: allowed \\[1e-13, 0.5\\]" fig7 --rtol 1 --points 3)
 # A trailing comma left an empty item that was dropped silently.
 roughcool_cli_test(fig7_trailing_comma_refused 2 "--mu-list: an empty item in the list '0\\.1,0\\.2,' is not allowed" fig7 --mu-list 0.1,0.2,)
 roughcool_cli_test(fig7_mu_list_negative_zero_item 0 "mu" fig7 --mu-list=0.1,-0 --points 2)

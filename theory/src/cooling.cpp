@@ -75,6 +75,21 @@ double local_tolerance_factor(OdeMethod m) {
   return 1.0;
 }
 
+}  // namespace
+
+double min_rtol(OdeMethod method) {
+  switch (method) {
+    case OdeMethod::cvode_bdf: return 2e-11;
+    case OdeMethod::cvode_adams: return 1e-12;
+    case OdeMethod::gsl_msbdf: return 1e-11;
+    case OdeMethod::gsl_rk8pd: return 1e-13;
+    case OdeMethod::rk4: return 1e-15;
+  }
+  return 1e-15;
+}
+
+namespace {
+
 OdeOptions ode_options(const CoolingOptions& o) {
   OdeOptions ode;
   ode.method = o.method;
@@ -94,8 +109,14 @@ void check_inputs(const Material& m, double T0, double R0, std::span<const doubl
   if (!(R0 <= max_initial_ratio * T0)) throw InvalidParameter("R0", "[0, 1e30 T0]", R0);
   if (tau_out.size() > max_output_times)
     throw InvalidParameter("tau.size()", "[0, 1000000] output times", static_cast<double>(tau_out.size()));
-  // Below 1e-15 the solvers cannot resolve |ln T| ~ 30 (a few ulps); the internal tolerances stop there.
-  if (!(o.rtol >= 1e-15 && o.rtol <= 0.5)) throw InvalidParameter("rtol", "[1e-15, 0.5]", o.rtol);
+  const double floor = min_rtol(o.method);
+  if (!(o.rtol >= floor && o.rtol <= 0.5))
+    throw InvalidParameter("rtol",
+                           fmt::format("[{:g}, 0.5] with method {}{}", floor, enum_name(o.method),
+                                       o.method == OdeMethod::gsl_rk8pd || o.rtol > 0.5
+                                           ? ""
+                                           : fmt::format(" (gsl-rk8pd reaches {:g})", min_rtol(OdeMethod::gsl_rk8pd))),
+                           o.rtol);
   if (!(o.atol >= 0.0 && o.atol < 1.0)) throw InvalidParameter("atol", "[0, 1) (0 = derived from rtol)", o.atol);
   for (std::size_t i = 0; i < tau_out.size(); ++i) {
     if (!(tau_out[i] >= 0.0) || !std::isfinite(tau_out[i])) throw InvalidParameter("tau", "finite values >= 0", tau_out[i]);

@@ -64,8 +64,16 @@ inline constexpr double max_initial_ratio = 1e30;
 /// seconds to write them.
 inline constexpr std::size_t max_output_times = 1'000'000;
 
+/// Tightest rtol cool() accepts with each method. Below it the local tolerance reaches the rounding of ln T (a few
+/// ulps of |ln T| ~ 30) and the global error stops falling: measured against the closed forms of smooth spheres and
+/// of the conservative limit and against gsl-rk8pd at 1e-13 in six scenes to tau = 1e8 and 1e30 (docs/theory.md),
+/// the largest error/rtol is 0.98 (cvode-bdf at 2e-11), 0.90 (cvode-adams at 1e-12), 0.55 (gsl-msbdf at 1e-11) and
+/// 0.16 (gsl-rk8pd at 1e-13), while a step tighter each misses rtol (by 1.1-2.6 times). rk4 has a fixed step and no
+/// error control; its rtol only sets the model choice (CoolingModel::automatic) and the fixed-point hand-over.
+double min_rtol(OdeMethod method);
+
 /// Integrates from (T0, R0) at tau = 0 and returns the state at each tau in tau_out (strictly increasing, >= 0).
-/// Throws InvalidParameter for T0 outside (0, inf), R0 outside [0, 1e30 T0], and where T or R at an output time
+/// Throws InvalidParameter for T0 outside (0, inf), R0 outside [0, 1e30 T0], rtol outside [min_rtol(method), 0.5], and where T or R at an output time
 /// would leave the range of a double ([1e-307, 1e307]); a fixed point of R/T reached on the way is followed in
 /// closed form from there (CoolingResult::fixed_point_from_tau).
 /// Full model variables: s = ln(sqrt(T0) tau), X = ln T, Y = ln(R/T), started from a Taylor series at
