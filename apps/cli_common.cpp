@@ -6,6 +6,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <regex>
@@ -84,19 +85,6 @@ CLI::Validator count_in_range(const std::string& name, double lo, double hi) {
       "INT in " + range);
 }
 
-CLI::Validator seed_value() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        std::uint64_t x = 0;
-        const char* end = text.data() + text.size();
-        const auto r = std::from_chars(text.data(), end, x);
-        if (!text.empty() && r.ec == std::errc() && r.ptr == end) return {};
-        // Quoted: " 3" or "3 " must show what was wrong with it.
-        return fmt::format("'{}' is not an integer in [0, 2^64 - 1]", text);
-      },
-      "INT in [0, 2^64 - 1]");
-}
-
 namespace {
 
 // A whole number as strtod reads it ("0.5", "1e-3", "inf"), with nothing around it: "0.5 " or " 1" would
@@ -109,6 +97,26 @@ bool is_number(const std::string& text) {
 }
 
 }  // namespace
+
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t x = 0;
+        const char* end = text.data() + text.size();
+        const auto r = std::from_chars(text.data(), end, x);
+        if (!text.empty() && r.ec == std::errc() && r.ptr == end) return {};
+        // A power-of-ten form such as 1e3, as --N reads it, where the double holds the integer exactly (to 2^53).
+        double d = 0;
+        if (is_number(text) && CLI::detail::lexical_cast(text, d) && d >= 0 && d <= 9007199254740992.0 &&
+            d == std::floor(d)) {
+          text = std::to_string(static_cast<std::uint64_t>(d));
+          return {};
+        }
+        // Quoted: " 3" or "3 " must show what was wrong with it.
+        return fmt::format("'{}' is not an integer in [0, 2^64 - 1]", text);
+      },
+      "INT in [0, 2^64 - 1]");
+}
 
 void refuse_empty_values(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
@@ -206,7 +214,7 @@ namespace {
 std::string flag_of(const std::string& name, const CLI::App& command) {
   // Library names that are not the flag's name with '_' written as '-'.
   static const std::map<std::string, std::vector<std::string>> renamed{
-      {"t_c", {"tc"}}, {"fixed_step", {"rk4-step"}}, {"histogram_bins", {"bins"}}, {"cohesion", {"cohesion", "kappa"}}};
+      {"t_c", {"tc"}}, {"fixed_step", {"rk4-step"}}, {"histogram_bins", {"bins"}}, {"cohesion", {"cohesion", "kappa"}}, {"r0", {"R0"}}};
   const auto it = renamed.find(name);
   for (std::string flag : it != renamed.end() ? it->second : std::vector<std::string>{name}) {
     std::replace(flag.begin(), flag.end(), '_', '-');
@@ -246,6 +254,15 @@ std::string message_with_flag(const InvalidParameter& e, const CLI::App* command
   }
   // The form of CLI11's own errors: "--flag: message".
   return flag + ": " + what;
+}
+
+void announce_long_work(std::string_view command, const std::string& what, double seconds) {
+  if (!(seconds > 60.0) || !std::isfinite(seconds)) return;
+  const std::string duration = seconds < 3600.0    ? fmt::format("{:.0f} min", seconds / 60.0)
+                               : seconds < 172800.0 ? fmt::format("{:.1f} h", seconds / 3600.0)
+                                                    : fmt::format("{:.0f} days", seconds / 86400.0);
+  std::fprintf(stderr, "%s: %s: some %s\n", std::string(command).c_str(), what.c_str(), duration.c_str());
+  std::fflush(stderr);
 }
 
 }  // namespace roughcool::app

@@ -51,7 +51,8 @@ void require_range(const std::string& name, double value, double lo, double hi, 
 /// wrapping around to 2^64 - 5 in a std::size_t; "1e3" is accepted as 1000. Message: "NAME = TEXT is out of
 /// range: allowed ...".
 CLI::Validator count_in_range(const std::string& name, double lo, double hi = 1073741824.0);
-/// Validator for a seed: a decimal integer in [0, 2^64 - 1], exactly ("-1" would otherwise wrap to 2^64 - 1).
+/// Validator (a transform) for a seed: a decimal integer in [0, 2^64 - 1], exactly ("-1" would otherwise wrap to
+/// 2^64 - 1), or a power-of-ten form such as 1e3 that a double holds exactly (up to 2^53), as counts are read.
 CLI::Validator seed_value();
 /// The one check of every enum option: a name of the enum's table passes; anything else is
 /// "NAME = TEXT is out of range: allowed a, b or c" (NAME: the flag without its dashes).
@@ -92,5 +93,11 @@ void normalize_negative_zero(int argc, char** argv);
 /// The library's InvalidParameter message after the flag of `command` that sets the parameter, as CLI11 writes its
 /// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
 std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);
+
+/// Rate of the raw-rule Monte Carlo of rates and derive on one core (1e7 pairs in about 2 s).
+inline constexpr double montecarlo_pairs_per_second = 5e6;
+/// Before work expected to take more than a minute, one line on stderr, "COMMAND: WHAT: some 3 min", so that a long
+/// job is no surprise; nothing for shorter work.
+void announce_long_work(std::string_view command, const std::string& what, double seconds);
 
 }  // namespace roughcool::app

@@ -29,6 +29,10 @@ struct DeriveResult {
 
 DeriveResult run_derive(const DeriveArgs& a) {
   const Material m = a.material.get();
+  const double pairs = static_cast<double>(a.options.samples);
+  announce_long_work("derive", fmt::format("{:.3g} Monte Carlo pairs at about {:.0g} per second on one core", pairs,
+                                           montecarlo_pairs_per_second),
+                     pairs / montecarlo_pairs_per_second);
   const auto steps = a.step == 0 ? compare::derivation_walkthrough(m, a.options)
                                  : std::vector{compare::derivation_step(m, a.step, a.options)};
   Provenance meta = Provenance::for_command("derive");
@@ -104,7 +108,7 @@ void add_derive_options(CLI::App& c, DeriveArgs& a) {
                fmt::format("Monte Carlo pairs of each sampled step, at most {:g}", static_cast<double>(max_montecarlo_samples)))
       ->transform(count_in_range("samples", 1000, static_cast<double>(max_montecarlo_samples)))
       ->capture_default_str();
-  c.add_option("--seed", a.options.seed, "Monte Carlo seed")->check(seed_value())->capture_default_str();
+  c.add_option("--seed", a.options.seed, "Monte Carlo seed")->transform(seed_value())->capture_default_str();
   c.add_option("--step", a.step,
                fmt::format("print step K alone (1 ... {}), with its formulas; 0 = all steps",
                            compare::derivation_step_count()))

@@ -91,7 +91,7 @@ void add_paper_options(CLI::App& c, PaperArgs& a) {
                   "which reading of the paper's rho = 0.101 the simulations run at: diameter (a the diameter, as the "
                   "paper defines it: phi = 0.012625) or radius (phi = 0.101); the page and JSON record phi and its "
                   "reading");
-  c.add_option("--seed", a.config.seed, "random seed of the simulations")->check(seed_value())->capture_default_str();
+  c.add_option("--seed", a.config.seed, "random seed of the simulations")->transform(seed_value())->capture_default_str();
   c.add_option("--threads", a.config.threads,
                fmt::format("threads for the replicas, an integer in [0, {}] (0 = all cores)", sim::max_threads))
       ->capture_default_str();

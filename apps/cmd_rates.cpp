@@ -85,6 +85,10 @@ RatesResult run_rates(const RatesArgs& a) {
       mo.samples = a.samples;
       mo.seed = a.seed;
       mo.cohesion.kappa = a.kappa;
+      const double pairs = static_cast<double>(a.samples);
+      announce_long_work("rates", fmt::format("{:.3g} Monte Carlo pairs at about {:.0g} per second on one core", pairs,
+                                              montecarlo_pairs_per_second),
+                         pairs / montecarlo_pairs_per_second);
       const MonteCarloRates r = hcs_rates_montecarlo(m, a.T, a.R, mo);
       dT = r.dT_dtau;
       dR = r.dR_dtau;
@@ -142,7 +146,7 @@ void add_rates_options(CLI::App& cmd, RatesArgs& a) {
       ->transform(count_in_range("samples", 2, static_cast<double>(max_montecarlo_samples)))
       ->capture_default_str();
   c->add_option("--seed", args->seed, "montecarlo: random seed (Philox stream (seed, 0)); recorded in the output")
-      ->check(seed_value())
+      ->transform(seed_value())
       ->capture_default_str();
   c->add_option("--kappa", args->kappa,
                 "montecarlo only: cohesion strength of Eq. (31), kappa = 2 F0 Dt1/m in units of (velocity)^(6/5) "

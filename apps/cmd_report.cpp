@@ -123,7 +123,7 @@ void add_report_options(CLI::App& cmd, ReportArgs& a) {
       ->transform(count_in_range("threads", 0, sim::max_threads))
       ->capture_default_str();
   c->add_option("--seed", args->config.seed, "random seed of the simulations")
-      ->check(seed_value())
+      ->transform(seed_value())
       ->capture_default_str();
   c->add_option("--bins", args->config.histogram_bins,
                 fmt::format("bins of the ln|omega| histogram, at most {}", compare::max_histogram_bins))

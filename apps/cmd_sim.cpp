@@ -129,9 +129,8 @@ SimResult run_sim(const SimArgs& args) {
 
   // Rates measured on one core (docs/bench/sim.md): the fall with N is memory latency.
   if (!o.run.resume)
-    announce_run_cost("sim", sim::estimated_run_collisions(o.p.N, o.p.material.eps, o.run.tau_max, o.replicas,
-                                                           o.p.equilibration),
-                      o.p.N <= 100000 ? 1e6 : 3e5, o.replicas, o.threads);
+    announce_run_cost("sim", sim::estimated_run_collisions(o.p.N, o.run.cost, o.run.tau_max, o.replicas, o.p.equilibration),
+                      o.run.cost.model, o.p.N <= 100000 ? 1e6 : 3e5, o.replicas, o.threads);
   ProgressBar bar;
   std::vector<sim::SimRunResult> results;
   // A collapse still writes every row measured before it; the exception is rethrown after the files are written
@@ -191,7 +190,7 @@ void write_local_temperature(const Provenance& run_meta, const SimArgs& o) {
   write_table(m, t, false, (fs::path(o.run.dir) / "local_temperature.csv").string());
 }
 
-void write_sim(const SimResult& result, const SimArgs& o) {
+void write_sim_files(const SimResult& result, const SimArgs& o) {
   const auto& [results, run_meta, collapse, collapse_message] = result;
   Provenance meta = run_meta;
   if (o.replicas > 1)
@@ -222,7 +221,19 @@ void write_sim(const SimResult& result, const SimArgs& o) {
   write_series(meta, t, (std::filesystem::path(o.run.dir) / "timeseries.csv").string(), o.json);
   write_local_temperature(meta, o);
   o.plot.draw(series_plot(t, meta, o.mat.get(), o.kappa == 0 && o.p.tc == 0, "event-driven MD"));
-  if (collapse) std::rethrow_exception(collapse);
+}
+
+void write_sim(const SimResult& result, const SimArgs& o) {
+  try {
+    write_sim_files(result, o);
+  } catch (const InputError& e) {
+    // The run is done and its checkpoint holds it: a resume writes the files without running again.
+    if (!o.run.checkpoints) throw;
+    throw InputError(fmt::format("{}; the finished run's checkpoint stays in {}: once that is fixed, the same command "
+                                 "with --resume writes the files without running again",
+                                 e.what(), o.run.dir));
+  }
+  if (result.collapse) std::rethrow_exception(result.collapse);
 }
 
 void add_sim_options(CLI::App& cmd, SimArgs& args) {

@@ -18,7 +18,7 @@ struct SonineArgs : CommandArgs {
   double r0 = 1.0;
   OutputOptions output;
   bool trajectory() const {
-    return was_given("--tau-max") || was_given("--tau-min") || was_given("--points") || was_given("--r0");
+    return was_given("--tau-max") || was_given("--tau-min") || was_given("--points") || was_given("--R0");
   }
 };
 
@@ -35,10 +35,10 @@ void add_sonine_options(CLI::App& c, SonineArgs& a) {
                "relative tolerance of the impact-angle quadrature of the collisional moments, in [1e-14, 1e-2]")
       ->capture_default_str();
   a.grid.add_to(c);
-  c.add_option("--r0", a.r0, "trajectories: R(0)/T(0), in (0, 1e6]; the cumulants start at 0")->capture_default_str();
+  c.add_option("--R0", a.r0, "trajectories: R(0)/T(0), in (0, 1e6]; the cumulants start at 0")->capture_default_str();
   a.output.add_to(c);
-  c.footer("Without a time option: the stationary state. With --tau-min, --tau-max, --points or --r0: the "
-           "trajectory from T(0) = 1, R(0) = r0 with Gaussian statistics, as CSV tau, T, R, a20, a02, a11.");
+  c.footer("Without a time option: the stationary state. With --tau-min, --tau-max, --points or --R0: the "
+           "trajectory from T(0) = 1, R(0) = R0 with Gaussian statistics, as CSV tau, T, R, a20, a02, a11.");
 }
 
 constexpr const char* model_text =

@@ -11,6 +11,7 @@
 #include "command_registry.hpp"
 #include "output.hpp"
 #include "sweep_mpi.hpp"
+#include "roughcool/compare/run_cost.hpp"
 #include "roughcool/compare/sweep.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/protocol.hpp"
@@ -95,6 +96,21 @@ SweepResult run_sweep(const SweepArgs& a) {
   SweepResult r;
   r.sweep = std::make_shared<compare::Sweep>(a.config, sweep_points(a));
   const compare::Sweep& s = *r.sweep;
+  if (a.config.engine != compare::SweepEngine::theory) {
+    // The work of all points by Eq. (18), at the single-core rates of the engines (docs/benchmarks.md).
+    double collisions = 0;
+    for (const auto& p : s.points())
+      collisions += sim::estimated_run_collisions(
+          a.config.N, compare::cooling_collision_estimate(p.material, a.config.engine == compare::SweepEngine::dsmc ? a.config.R0 : 0.0),
+          a.config.tau_max, s.replicas());
+    const bool dsmc = a.config.engine == compare::SweepEngine::dsmc;
+    const double rate = dsmc ? (a.config.N <= 100000 ? 4e6 : 1e6) : (a.config.N <= 100000 ? 1e6 : 3e5);
+    announce_long_work("sweep",
+                       fmt::format("about {:.2g} collisions in all (by Eq. (18)), at {:.1g} collisions per second on "
+                                   "one core (less with more processes)",
+                                   collisions, rate),
+                       collisions / rate);
+  }
   TaskLog log(s);
   r.run = run_tasks(s, a.max_tasks, [&log](std::size_t d, std::size_t t, std::size_t k) { log(d, t, k); });
   if (!r.run.recorder) return r;
@@ -139,7 +155,7 @@ void add_sweep_options(CLI::App& c, SweepArgs& a) {
       ->transform(count_in_range("replicas", 1, sim::max_replicas))
       ->capture_default_str();
   c.add_option("--seed", a.config.seed, "dsmc, sim: random seed; point p, replica r uses stream id p * 16384 + r")
-      ->check(seed_value())
+      ->transform(seed_value())
       ->capture_default_str();
   c.add_option("--N", a.config.N, "dsmc, sim: particles per replica")
       ->transform(count_in_range("N", 2))

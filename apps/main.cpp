@@ -44,6 +44,48 @@ void require_known_command(const CLI::App& app, int argc, char** argv) {
   throw InputError(fmt::format("unknown command '{}': the commands are {}", word, command_names(app)));
 }
 
+/// CLI11's own messages ("A subcommand is required", "The following arguments were not expected: 1 --bogus",
+/// "snapshots is required", "--eps: 1 required FLOAT missing") in the words of the other input errors: what is wrong,
+/// for which command, and where its options are listed.
+std::string parse_error_message(const CLI::ParseError& e, const CLI::App& app) {
+  const CLI::App* command = nullptr;
+  for (const auto* sub : app.get_subcommands()) command = sub;
+  const std::string what = e.what();
+  const std::string name = command ? command->get_name() : std::string();
+  const std::string help = command ? fmt::format("roughcool {} --help", name) : std::string("roughcool --help");
+  if (dynamic_cast<const CLI::RequiredError*>(&e)) {
+    if (!command) return fmt::format("no command given: the commands are {} ({} says what each does)", command_names(app), help);
+    for (const CLI::Option* opt : command->get_options())
+      if (opt->get_positional() && what == opt->get_name() + " is required")
+        return fmt::format("{}: no {} given: {} expected ({})", name, opt->get_name(), opt->get_description(), help);
+    return fmt::format("{}: {} ({})", name, what, help);
+  }
+  if (dynamic_cast<const CLI::ExtrasError*>(&e)) {
+    std::vector<std::string> words;
+    std::string word;
+    for (const char c : what.substr(what.find(": ") == std::string::npos ? what.size() : what.find(": ") + 2))
+      if (c == ' ') {
+        if (!word.empty()) words.push_back(word);
+        word.clear();
+      } else {
+        word += c;
+      }
+    if (!word.empty()) words.push_back(word);
+    const auto option = std::find_if(words.begin(), words.end(), [](const std::string& w) { return w.front() == '-'; });
+    const std::string where = command ? fmt::format("for {}", name) : std::string("before the command");
+    if (option != words.end()) return fmt::format("unknown option '{}' {} (its options: {})", *option, where, help);
+    if (!words.empty())
+      return fmt::format("unexpected argument '{}' {}: {} takes options only ({})", words.front(), where,
+                         command ? name : std::string("roughcool"), help);
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
+    const std::string flag = what.substr(0, what.find(':'));
+    if (what.find("At Most") != std::string::npos) return fmt::format("{}: given more than once; give it once", flag);
+    if (what.find("missing") != std::string::npos) return fmt::format("{}: a value is missing after it ({})", flag, help);
+  }
+  return what;
+}
+
 /// Bad input (exit 2): one line on stderr. Under an MPI launcher every process checks the same input, so only
 /// rank 0 says it.
 int bad_input(const std::string& message) {
@@ -75,7 +117,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return app::bad_input(e.what());
+    return app::bad_input(app::parse_error_message(e, app));
   } catch (const InvalidParameter& e) {
     for (const auto* sub : app.get_subcommands()) command = sub;
     return app::bad_input(app::message_with_flag(e, command));

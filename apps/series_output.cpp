@@ -32,7 +32,7 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
                           "(all replicas; docs/sim.md)", sim::sim_max_tau, sim::max_run_collisions))
       ->required();
   c.add_option("--seed", a.seed, "random seed (replica k uses stream id k)")
-      ->check(seed_value())
+      ->transform(seed_value())
       ->capture_default_str();
   c.add_option("--replicas", a.replicas,
                "independent replicas (stream ids 0..M-1), at most " + std::to_string(sim::max_replicas) +
@@ -71,20 +71,18 @@ sim::RunDirectory open_run_directory(const std::string& dir, sim::DirectoryUse u
   return sim::RunDirectory(dir, use);  // a DirectoryInUse names the options that deal with it in main()
 }
 
-void announce_run_cost(std::string_view command, double collisions, double per_core_rate, int replicas, int threads) {
+void announce_run_cost(std::string_view command, double collisions, std::string_view model, double per_core_rate,
+                       int replicas, int threads) {
   const int cores = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   const int parallel = std::max(1, std::min(replicas, cores));
   const double seconds = collisions / (per_core_rate * parallel);
   // Beyond the budget the library refuses the run (check_run_cost), with the longest run within it.
-  if (!(seconds > 60.0) || collisions > sim::max_run_collisions) return;
-  const std::string duration = seconds < 3600.0    ? fmt::format("{:.0f} min", seconds / 60.0)
-                               : seconds < 172800.0 ? fmt::format("{:.1f} h", seconds / 3600.0)
-                                                    : fmt::format("{:.0f} days", seconds / 86400.0);
+  if (collisions > sim::max_run_collisions) return;
   const std::string cores_text = parallel == 1 ? std::string("on one core") : fmt::format("on each of {} cores", parallel);
-  std::fprintf(stderr, "%s: about %.2g collisions in all (Haff's law estimate): some %s at %.1g collisions per "
-               "second %s\n", std::string(command).c_str(), collisions, duration.c_str(), per_core_rate,
-               cores_text.c_str());
-  std::fflush(stderr);
+  announce_long_work(command,
+                     fmt::format("about {:.2g} collisions in all (by {}), at {:.1g} collisions per second {}", collisions,
+                                 model, per_core_rate, cores_text),
+                     seconds);
 }
 
 }  // namespace roughcool::app

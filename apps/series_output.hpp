@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "output.hpp"
+#include "roughcool/compare/run_cost.hpp"
 #include "roughcool/sim/run.hpp"
 
 namespace roughcool::app {
@@ -45,6 +46,11 @@ void complete_and_validate(EngineArgs& o) {
   validate(o.p);  // unqualified: found by argument-dependent lookup for either engine's parameters
   fit_default_tau_first(o, o.run);
   validate(o.run);
+  // The run budget and the announced cost follow Eq. (18): friction makes nearly elastic spheres cool far faster
+  // than Haff's law with eps.
+  double R0 = 0.0;
+  if constexpr (requires { o.p.R0; }) R0 = o.p.R0;
+  o.run.cost = compare::cooling_collision_estimate(o.p.material, R0);
 }
 
 /// Refuses non-finite values (SolverFailure), writes the CSV atomically, and with json prints the summary.
@@ -54,9 +60,10 @@ sim::RunDirectory open_run_directory(const std::string& dir, sim::DirectoryUse u
 
 void write_series(const Provenance& meta, const Table& t, const std::string& file, bool json);
 
-/// Before a run expected to take more than a minute, one line on stderr: its collisions by Haff's law
+/// Before a run expected to take more than a minute, one line on stderr: its collisions by `model`
 /// (sim::estimated_run_collisions) and the time they take at `per_core_rate` collisions per second on each core
 /// that runs a replica, so that a long run is no surprise.
-void announce_run_cost(std::string_view command, double collisions, double per_core_rate, int replicas, int threads);
+void announce_run_cost(std::string_view command, double collisions, std::string_view model, double per_core_rate,
+                       int replicas, int threads);
 
 }  // namespace roughcool::app

@@ -4,6 +4,7 @@ roughcool_add_library(compare
     src/diagnostics.cpp
     src/analyze.cpp
     src/report.cpp
+    src/run_cost.cpp
     src/paper.cpp
     src/paper_figures.cpp
     src/derivation.cpp

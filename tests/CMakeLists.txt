@@ -26,6 +26,7 @@ roughcool_add_test(test_asymptotic SOURCES test_asymptotic.cpp LIBS roughcool::t
 roughcool_add_test(test_phase_boundary SOURCES test_phase_boundary.cpp LIBS roughcool::theory)
 roughcool_add_test(test_asymptotic_series SOURCES test_asymptotic_series.cpp LIBS roughcool::theory)
 roughcool_add_test(test_shear_instability SOURCES test_shear_instability.cpp LIBS roughcool::theory)
+roughcool_add_test(test_enskog SOURCES test_enskog.cpp LIBS roughcool::theory)
 
 roughcool_add_test(test_integrators SOURCES test_integrators.cpp LIBS roughcool::theory Threads::Threads)
 roughcool_add_test(test_cooling SOURCES test_cooling.cpp LIBS roughcool::theory)
@@ -35,6 +36,7 @@ roughcool_add_test(test_provenance SOURCES test_provenance.cpp LIBS roughcool::t
 roughcool_add_test(test_output_file SOURCES test_output_file.cpp LIBS roughcool::theory)
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
+roughcool_add_test(test_run_cost SOURCES test_run_cost.cpp LIBS roughcool::compare)
 roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
 roughcool_add_test(test_sweep SOURCES test_sweep.cpp LIBS roughcool::compare)
 roughcool_add_test(test_plot SOURCES test_plot.cpp LIBS roughcool::compare)

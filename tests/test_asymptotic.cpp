@@ -15,6 +15,7 @@
 #include "roughcool/theory/error.hpp"
 #include "fixtures.hpp"
 #include "roughcool/theory/phase_boundary.hpp"  // mu2, Eq. (27)
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 using namespace roughcool;
 

@@ -12,6 +12,7 @@
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 using namespace roughcool;
 
@@ -458,4 +459,27 @@ TEST_CASE("cooling: log_spaced holds the decades exactly (regression: grids prin
   for (std::size_t i = 1; i < t.size(); ++i) CHECK(t[i] / t[i - 1] == Approx(std::pow(10.0, 0.15)).epsilon(1e-14));
   const auto d = log_spaced(1e-4, 1e4, 9);
   for (int i = 0; i < 9; ++i) CHECK(d[static_cast<std::size_t>(i)] == std::stod("1e" + std::to_string(i - 4)));
+}
+
+TEST_CASE("cooling: collisions per particle along Eq. (18) against Haff's law and the conservative closed form") {
+  // mu = 0: sqrt(T) = 1/(1 + g tau), g = (1 - eps^2)/8, so (3/4) int sqrt(T) = (3/4) ln(1 + g tau)/g.
+  const double g = (1 - 0.81) / 8;
+  for (double tau : {1e-3, 1.0, 1e3, 1e12}) {
+    INFO("tau " << tau);
+    CHECK(hcs_collisions_per_particle({0.9, 0.0, 0.5, -1, 0.4}, 1.0, 0.0, tau) ==
+          Approx(0.75 * std::log1p(g * tau) / g).epsilon(1e-4));
+  }
+  // Conservative limit: u = sqrt(T) = u_inf coth(c u_inf tau + z0), so int u dtau = ln(sinh(z)/sinh(z0)) / c, with
+  // ln sinh z = z + ln((1 - exp(-2z))/2) (sinh overflows at tau = 1e4).
+  const auto log_sinh = [](double z) { return z + std::log(-std::expm1(-2 * z) / 2); };
+  const ConservativeExact ex{0.4, 1.0, 0.0};
+  const double c = 0.4 / (1.4 * 1.4);
+  for (double tau : {0.5, 10.0, 1e4}) {
+    INFO("tau " << tau);
+    CHECK(hcs_collisions_per_particle({1.0, infinity, 1.0, -1, 0.4}, 1.0, 0.0, tau) ==
+          Approx(0.75 * (log_sinh(ex.z(tau)) - log_sinh(ex.z(0))) / c).epsilon(1e-4));
+  }
+  // Friction cools nearly elastic spheres: far fewer collisions than Haff's law with eps = 0.999 alone.
+  const double haff = 0.75 * std::log1p((1 - 0.999 * 0.999) / 8 * 1e9) / ((1 - 0.999 * 0.999) / 8);
+  CHECK(hcs_collisions_per_particle({0.999, 0.5, 0.5, -1, 0.4}, 1.0, 0.0, 1e9) < 0.1 * haff);
 }

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 using namespace roughcool;
 

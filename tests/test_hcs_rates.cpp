@@ -14,6 +14,7 @@
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_quadrature.hpp"
 #include "roughcool/theory/random.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 using namespace roughcool;
 using roughcool::test::make;

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -167,4 +168,35 @@ TEST_CASE("protocol: a directory holding another run's files is refused, replace
     guard.keep();
   }
   CHECK(fs::exists(created));
+}
+
+TEST_CASE("protocol: the run budget refuses a run beyond max_run_collisions with the longest run within it") {
+  const auto range = [](double x) {
+    char b[64];
+    std::snprintf(b, sizeof b, "(0, %.3g]", x);
+    return std::string(b);
+  };
+  // Haff's law: (3/4) ln(1 + g tau)/g per particle, inverted by hand for the longest tau_max.
+  const double eps = 0.9, g = (1 - eps * eps) / 8;
+  const std::size_t N = 1'000'000'000;
+  const int replicas = 10;
+  // A collision counts for both its particles: 2e13 / (N replicas) collisions per particle.
+  const double per_particle = 2 * max_run_collisions / (static_cast<double>(N) * replicas);
+  const double longest = std::expm1(g * per_particle / 0.75) / g;
+  CHECK_NOTHROW(check_run_cost(N, haff_collision_estimate(eps), 0.99 * longest, replicas));
+  try {
+    check_run_cost(N, haff_collision_estimate(eps), 1.01 * longest, replicas);
+    FAIL("not refused");
+  } catch (const InvalidParameter& e) {
+    CHECK(e.name() == "tau-max");
+    CHECK_THAT(e.allowed(), Catch::Contains(range(longest)));
+    CHECK_THAT(e.allowed(), Catch::Contains("by Haff's law at eps = 0.9"));
+  }
+  // A caller's estimate is the one used: one collision per particle per unit tau.
+  const CollisionEstimate linear{[](double tau) { return tau; }, "one per unit tau"};
+  CHECK_NOTHROW(check_run_cost(N, linear, 0.99 * per_particle, replicas));
+  CHECK_THROWS_WITH(check_run_cost(N, linear, 1.01 * per_particle, replicas),
+                    Catch::Contains(range(per_particle)) && Catch::Contains("by one per unit tau"));
+  CHECK(estimate_or_haff({}, eps).per_particle(10.0) == haff_collisions_per_particle(eps, 10.0));
+  CHECK(estimate_or_haff(linear, eps).per_particle(10.0) == 10.0);
 }

@@ -10,6 +10,7 @@
 #include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_quadrature.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 using namespace roughcool;
 

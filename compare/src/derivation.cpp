@@ -236,7 +236,7 @@ DerivationStep step_carnahan_starling(int number, bool diameter) {
   const double phi = diameter ? 0.101 / 8 : 0.101;
   const double z = (1 + phi + phi * phi - phi * phi * phi) / std::pow(1 - phi, 3);
   const double from_z = (z - 1) / (4 * phi);
-  const double g = sim::carnahan_starling_g(phi);
+  const double g = carnahan_starling_g(phi);
   // What the reading means for the paper's box of N = 3250 (diameter 1): n = 6 phi/pi, side L = (N/n)^(1/3), Enskog
   // mean free path l = 1/(sqrt(2) pi n g) = 1/(6 sqrt(2) phi g).
   const double side = std::cbrt(3250 * pi / (6 * phi)), path = 1 / (6 * std::sqrt(2.0) * phi * g);

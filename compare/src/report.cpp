@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "roughcool/compare/plot.hpp"
+#include "roughcool/compare/run_cost.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/snapshot.hpp"
@@ -24,6 +25,8 @@ namespace roughcool::compare {
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string replicas_text(int n) { return n == 1 ? std::string("1 replica") : fmt::format("{} replicas", n); }
 
 detail::SceneSpec spec_of(const ReportConfig& c) {
   return detail::SceneSpec{c.material, c.N, c.phi, c.tc, c.seed, c.tau_max, {c.tau_max}, c.dsmc_N};
@@ -42,10 +45,11 @@ Report::Report(ReportConfig config) : c_(std::move(config)) {
   sim::validate(simulation_params(c_));
   sim::validate(simulation_options(c_));
   sim::validate_replicas(c_.replicas, c_.threads);
-  sim::check_run_cost(c_.N, c_.material.eps, c_.tau_max, c_.replicas, simulation_params(c_).equilibration);
+  sim::check_run_cost(c_.N, cooling_collision_estimate(c_.material), c_.tau_max, c_.replicas,
+                      simulation_params(c_).equilibration);
   if (c_.dsmc_N > 0) try {
       sim::validate(dsmc_params(c_));
-      sim::check_run_cost(c_.dsmc_N, c_.material.eps, c_.tau_max, c_.replicas);
+      sim::check_run_cost(c_.dsmc_N, cooling_collision_estimate(c_.material), c_.tau_max, c_.replicas);
     } catch (const InvalidParameter& e) {
       if (e.name() != "N") throw;
       throw InvalidParameter("dsmc_N", e.allowed(), static_cast<double>(c_.dsmc_N));
@@ -174,8 +178,8 @@ Plot Report::cooling_plot() const {
   const bool dsmc = c_.dsmc_N > 0, se = c_.replicas > 1;
   Plot p;
   p.title = fmt::format("{} scene: eps = {}, mu = {}, beta0 = {}; theory (lines) against event-driven MD (N = {}, "
-                        "{} replicas){}", c_.scene, c_.material.eps, c_.material.mu, c_.material.beta0, c_.N,
-                        c_.replicas, dsmc ? fmt::format(" and DSMC (N = {})", c_.dsmc_N) : std::string());
+                        "{}){}", c_.scene, c_.material.eps, c_.material.mu, c_.material.beta0, c_.N,
+                        replicas_text(c_.replicas), dsmc ? fmt::format(" and DSMC (N = {})", c_.dsmc_N) : std::string());
   p.provenance = provenance().set("content", "theory vs simulation");
   PlotData d{{"tau", "T_sim", "T_se", "R_sim", "R_se", "T_theory", "R_theory", "T_dsmc", "R_dsmc", "T_sim_ratio",
               "R_sim_ratio", "T_dsmc_ratio", "R_dsmc_ratio"},
@@ -278,8 +282,8 @@ void Report::write() const {
   const auto& m = c_.material;
   std::string md = fmt::format("# roughcool report: {}\n\n", c_.scene);
   md += fmt::format("roughcool {} · eps = {}, mu = {}, beta0 = {}, beta_min = {}, q = {} · N = {}, phi = {}, t_c = {}, "
-                    "{} replicas, seed {} · tau_max = {}\n\n",
-                    roughcool::version, m.eps, m.mu, m.beta0, m.beta_min, m.q, c_.N, c_.phi, c_.tc, c_.replicas,
+                    "{}, seed {} · tau_max = {}\n\n",
+                    roughcool::version, m.eps, m.mu, m.beta0, m.beta_min, m.q, c_.N, c_.phi, c_.tc, replicas_text(c_.replicas),
                     c_.seed, c_.tau_max);
   md += "## Asymptotic state of the theory (Eq. 23)\n\n";
   if (m.beta_min > -1.0) {
@@ -303,11 +307,11 @@ void Report::write() const {
                     collisions_, sim_seconds_, sim_seconds_ > 0 ? collisions_ / sim_seconds_ : 0.0);
   if (plotted) md += "![cooling](cooling.png)\n\n";
   if (c_.dsmc_N > 0)
-    md += fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation ({} particles x {} replicas) has no positions: "
+    md += fmt::format("DSMC of the homogeneous Boltzmann-Enskog equation ({} particles x {}) has no positions: "
                       "its deviation from the theory is the Gaussian-closure error alone. Where the event-driven simulation "
                       "departs from DSMC, space is involved (finite size, spatial structure): `roughcool analyze` on "
                       "its snapshots measures whether the gas stayed homogeneous.\n\n",
-                      c_.dsmc_N, c_.replicas);
+                      c_.dsmc_N, replicas_text(c_.replicas));
   md += "| tau | T sim | ± | T theory | T sim/theory | T DSMC/theory | R sim | ± | R theory | R sim/theory | R DSMC/theory |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|\n";
   // With one replica there is no spread to estimate: the error column says so instead of "0".

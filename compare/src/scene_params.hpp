@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/compare/run_cost.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/theory/material.hpp"
@@ -40,6 +41,7 @@ inline sim::RunOptions md_options(const SceneSpec& s, const std::string& dir) {
   o.snapshot_tau = s.snapshot_tau;
   o.dir = dir;
   o.checkpoints = false;
+  o.cost = cooling_collision_estimate(s.material);
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "roughcool/compare/diagnostics.hpp"
+#include "roughcool/compare/run_cost.hpp"
 #include "roughcool/sim/dsmc.hpp"
 #include "roughcool/sim/run.hpp"
 #include "roughcool/sim/simulation.hpp"
@@ -382,7 +383,9 @@ Sweep::Sweep(SweepConfig config, std::vector<SweepPoint> points) : c_(std::move(
   } else {
     sim::validate_replicas(c_.replicas, 0);
     if (!(c_.tau_max > 0 && c_.tau_max <= 1e12)) throw InvalidParameter("tau_max", "(0, 1e12]", c_.tau_max);
-    for (const auto& p : points_) sim::check_run_cost(c_.N, p.material.eps, c_.tau_max, c_.replicas);
+    for (const auto& p : points_)
+      sim::check_run_cost(c_.N, cooling_collision_estimate(p.material, c_.engine == SweepEngine::dsmc ? c_.R0 : 0.0),
+                          c_.tau_max, c_.replicas);
   }
   if (c_.engine == SweepEngine::dsmc) sim::validate(dsmc_params(c_, points_.front().material, 0));
   if (c_.engine == SweepEngine::sim) sim::validate(sim_params(c_, points_.front().material, 0));

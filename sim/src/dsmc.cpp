@@ -440,7 +440,7 @@ std::vector<RunResult> run_dsmc_replicas(const DsmcParams& p, const SeriesOption
   validate(p);
   validate(opts);
   check_tau_max(opts);
-  check_run_cost(p.N, p.material.eps, opts.tau_max, replicas);
+  check_run_cost(p.N, estimate_or_haff(opts.cost, p.material.eps), opts.tau_max, replicas);
   detail::check_memory("N", p.N, dsmc_bytes_per_particle, detail::concurrent_replicas(replicas, threads));
   detail::ReplicaProgress replica_progress(replicas, progress);
   return run_on_replicas<RunResult>(replicas, threads, [&](int k) {

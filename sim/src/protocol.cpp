@@ -97,26 +97,44 @@ double haff_collisions_per_particle(double eps, double tau_max) {
   return g * tau_max < 1e-8 ? 0.75 * tau_max : 0.75 * std::log1p(g * tau_max) / g;
 }
 
-double estimated_run_collisions(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle) {
-  return static_cast<double>(N) * replicas * (setup_per_particle + haff_collisions_per_particle(eps, tau_max));
+CollisionEstimate haff_collision_estimate(double eps) {
+  return {[eps](double tau) { return haff_collisions_per_particle(eps, tau); }, fmt::format("Haff's law at eps = {}", eps)};
 }
 
-void check_run_cost(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle) {
-  const double particles = static_cast<double>(N) * replicas;
-  if (estimated_run_collisions(N, eps, tau_max, replicas, setup_per_particle) <= max_run_collisions) return;
-  if (particles * setup_per_particle > max_run_collisions / 2)
+CollisionEstimate estimate_or_haff(const CollisionEstimate& estimate, double eps) {
+  return estimate.per_particle ? estimate : haff_collision_estimate(eps);
+}
+
+double estimated_run_collisions(std::size_t N, const CollisionEstimate& estimate, double tau_max, int replicas,
+                                double setup_per_particle) {
+  // A collision counts for both its particles.
+  return 0.5 * static_cast<double>(N) * replicas * (setup_per_particle + estimate.per_particle(tau_max));
+}
+
+void check_run_cost(std::size_t N, const CollisionEstimate& estimate, double tau_max, int replicas,
+                    double setup_per_particle) {
+  const double particles = static_cast<double>(N) * replicas, collisions_per_particle = 2.0 * max_run_collisions / particles;
+  if (estimated_run_collisions(N, estimate, tau_max, replicas, setup_per_particle) <= max_run_collisions) return;
+  if (setup_per_particle > collisions_per_particle / 2)
     throw InvalidParameter("equilibration",
-                           fmt::format("[0, {:.3g}] collisions per particle for {} particles x {} replicas (about {:g} "
+                           fmt::format("[0, {:.3g}] collisions per particle for {} particles x {} replica{} (about {:g} "
                                        "collisions at most, half of them for the equilibration)",
-                                       max_run_collisions / 2 / particles, N, replicas, max_run_collisions),
+                                       collisions_per_particle / 2, N, replicas, replicas == 1 ? "" : "s",
+                                       max_run_collisions),
                            setup_per_particle);
-  // The longest tau_max within the budget: invert (3/4) ln(1 + g tau)/g = budget per particle.
-  const double per_particle = max_run_collisions / particles - setup_per_particle, g = (1.0 - eps * eps) / 8.0;
-  const double longest = g * per_particle < 1e-8 ? per_particle / 0.75 : std::expm1(g * per_particle / 0.75) / g;
+  // The longest tau_max within the budget: bisection in ln tau (the estimate grows with tau).
+  const double per_particle = collisions_per_particle - setup_per_particle;
+  double lo = 0.0, hi = std::log(tau_max);  // estimate(e^lo) <= per_particle < estimate(e^hi) once lo is found
+  for (int i = 0; i < 100 && estimate.per_particle(std::exp(lo)) > per_particle; ++i) lo -= 10.0;
+  for (int i = 0; i < 100 && hi - lo > 1e-6; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (estimate.per_particle(std::exp(mid)) <= per_particle ? lo : hi) = mid;
+  }
   throw InvalidParameter("tau-max",
-                         fmt::format("(0, {:.3g}] for {} particles x {} replicas at eps = {} (about {:g} collisions "
-                                     "at most, from Haff's law)",
-                                     longest, N, replicas, eps, max_run_collisions),
+                         fmt::format("(0, {:.3g}] for {} particles x {} replica{} (about {:g} collisions at most, "
+                                     "by {})",
+                                     std::exp(lo), N, replicas, replicas == 1 ? "" : "s", max_run_collisions,
+                                     estimate.model),
                          tau_max);
 }
 

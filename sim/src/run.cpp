@@ -182,7 +182,7 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
   validate_replicas(replicas, threads);
   validate(params);
   validate(opts);
-  check_run_cost(params.N, params.material.eps, opts.tau_max, replicas, params.equilibration);
+  check_run_cost(params.N, estimate_or_haff(opts.cost, params.material.eps), opts.tau_max, replicas, params.equilibration);
   detail::check_memory("N", params.N, sim_bytes_per_sphere, detail::concurrent_replicas(replicas, threads));
   const auto replica_params = [&params](int k) {
     Params p = params;

@@ -6,7 +6,8 @@
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   roughcool_cli_test(analyze_grid_below_range 2 "--grid: grid = 1 is out of range: allowed an integer in \\[2, 100\\]"
                      analyze --grid 1 missing.h5)
-  roughcool_cli_test(analyze_no_file 2 "snapshots is required" analyze)
+  # CLI11 said "snapshots is required".
+  roughcool_cli_test(analyze_no_file 2 "analyze: no snapshots given: snapshot files \\(HDF5, or the binary format of earlier versions\\) expected" analyze)
   roughcool_cli_test(plot_analyze_not_png 2 "--plot: 'x.svg' is not a file name ending in .png" analyze no-such-snapshot.h5 --plot x.svg)
   roughcool_cli_test(analyze_missing_file 2 "cannot read snapshot 'no-such-snapshot.h5'" analyze no-such-snapshot.h5)
   # A Python that has h5py: the one on PATH, or the system's (Debian's python3-h5py).

@@ -19,7 +19,7 @@ roughcool_cli_test(dsmc_empty_beta0_refused 2 "--beta0: an empty value is not al
 # An output directory that cannot be made was reported without the operating system's reason.
 roughcool_cli_test(dsmc_output_directory_names_reason 2 "cannot create output directory '/proc/roughcool-cannot-write': [A-Z][a-z]" dsmc --tau-max 1 --out /proc/roughcool-cannot-write)
 # The same work estimate holds for DSMC, for all replicas together.
-roughcool_cli_test(dsmc_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas" dsmc --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_cost)
+roughcool_cli_test(dsmc_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 2\\.67e\\+11\\] for 100 particles x 1 replica \\(about 1e\\+13 collisions at most, by Eq. \\(18\\)" dsmc --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_cost)
 roughcool_cli_test(dsmc_epoch_tiny_refused 2 "epoch = 1e-300 is out of range: allowed \\[0\\.01, 1e6\\]" dsmc --N 100 --tau-max 1 --epoch 1e-300 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_epoch)
 # Grouped pairing: group sizes and re-draw intervals out of range, and a pairing that does not exist.
 roughcool_cli_test(dsmc_group_small_refused 2 "group = 10 is out of range: allowed \\[64, 1\\.07374e\\+09\\] particles" dsmc --pairing grouped --group 10 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
@@ -52,10 +52,10 @@ roughcool_cli_test(plot_dsmc_not_png 2 "--plot: 'x' is not a file name ending in
 # A run expected to take more than a minute says so before it starts: its collisions and about how long they take
 # (killed after 5 s: only the first line matters).
 add_test(NAME cli_dsmc_announces_a_long_run
-  COMMAND bash -c "timeout -s KILL 5 $<TARGET_FILE:roughcool> dsmc --N 1000000 --tau-max 1e4 --force --out cli_dsmc_long 2>&1 >/dev/null | head -1"
+  COMMAND bash -c "timeout -s KILL 5 $<TARGET_FILE:roughcool> dsmc --N 1000000 --tau-max 1e12 --force --out cli_dsmc_long 2>&1 >/dev/null | head -1"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_dsmc_announces_a_long_run PROPERTIES PASS_REGULAR_EXPRESSION
-  "^dsmc: about 1\\.[0-9]e\\+08 collisions in all \\(Haff's law estimate\\): some [0-9]+ min at 1e\\+06 collisions per second on one core")
+  "^dsmc: about 1\\.[0-9]e\\+08 collisions in all \\(by Eq. \\(18\\) at eps = 0.9, mu = 0.5, beta0 = 0.5\\), at 1e\\+06 collisions per second on one core: some [0-9]+ min")
 return()
 endif()
 

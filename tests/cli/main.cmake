@@ -16,3 +16,10 @@ add_test(NAME cli_plot_docs_commands
           ${CMAKE_CURRENT_BINARY_DIR}/plot_docs ${PROJECT_SOURCE_DIR}/docs
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_plot_docs_commands PROPERTIES TIMEOUT 300)
+# CLI11's own words reached the user: "A subcommand is required", "The following argument was not expected: extra",
+# "--eps: 1 required FLOAT missing", "--eps: At Most 1 required but received 2".
+roughcool_cli_test(no_command_lists_commands 2 "^roughcool: error: no command given: the commands are .*cool.* \\(roughcool --help says what each does\\)")
+roughcool_cli_test(unexpected_positional_named 2 "unexpected argument 'extra' for cool: cool takes options only \\(roughcool cool --help\\)" cool extra)
+roughcool_cli_test(unknown_option_named 2 "unknown option '--bogus' for cool \\(its options: roughcool cool --help\\)" cool --bogus 1)
+roughcool_cli_test(option_value_missing 2 "--eps: a value is missing after it" cool --eps)
+roughcool_cli_test(option_given_twice 2 "--eps: given more than once. give it once" cool --eps 1 --eps 0.5)

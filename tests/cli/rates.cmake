@@ -48,3 +48,11 @@ roughcool_cli_test(rates_montecarlo_R_1e40 0 "\"a_R\":-5\\.9[0-9]*e\\+19" rates 
 # Below T = 1e-200, T^{3/2} underflows: Monte Carlo printed dT/dtau = 0 +- 0 at T = 1e-300.
 roughcool_cli_test(rates_montecarlo_T_1e-300_refused 2 "--T: T = 1e-300 is out of range: allowed \\[1e-200, 1e200\\]"
                    rates --method montecarlo --T 1e-300)
+# --N 1e3 was read as 1000 but --seed 1e3 was refused: a seed a double holds exactly is read the same way.
+roughcool_cli_test(rates_seed_power_of_ten_form 0 "\"seed\":1000," rates --method montecarlo --seed 1e3 --samples 10000 --json)
+roughcool_cli_test(rates_seed_fraction_refused 2 "--seed: '1.5' is not an integer in \\[0, 2\\^64 - 1\\]" rates --method montecarlo --seed 1.5)
+# 1e9 pairs ran for minutes without a word: the cost is said first (killed after 3 s: only the first line matters).
+add_test(NAME cli_rates_announces_long_montecarlo
+  COMMAND bash -c "timeout -s KILL 3 $<TARGET_FILE:roughcool> rates --method montecarlo --samples 1e9 2>&1 >/dev/null | head -1")
+set_tests_properties(cli_rates_announces_long_montecarlo PROPERTIES PASS_REGULAR_EXPRESSION
+  "^rates: 1e\\+09 Monte Carlo pairs at about 5e\\+06 per second on one core: some 3 min")

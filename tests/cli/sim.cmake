@@ -17,7 +17,7 @@ roughcool_cli_test(sim_replicas_scientific_limit 2 "replicas = 1e8 is out of ran
 roughcool_cli_test(sim_short_run_default_tau_first 0 "\"final\":\\[0\\.001," sim --N 100 --tau-max 0.001 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_short)
 # A run whose work has no practical end is refused up front with the longest run within the budget: elastic spheres
 # do not cool, so the collisions grow in proportion to tau (1e18 ran for minutes).
-roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 1\\.33e\\+11\\] for 100 particles x 1 replicas at eps = 1" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)
+roughcool_cli_test(sim_elastic_cost_refused 2 "tau-max = 1e\\+18 is out of range: allowed \\(0, 2\\.67e\\+11\\] for 100 particles x 1 replica \\(about 1e\\+13 collisions at most, by Eq. \\(18\\) at eps = 1, mu = 0, beta0 = 0\\.5\\)" sim --N 100 --eps 1 --mu 0 --tau-max 1e18 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_cost)
 # Both readings of the paper's density run by name, and every output says which packing fraction and reading it has.
 roughcool_cli_file_test(sim_paper_density_diameter ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_diameter/timeseries.csv
                         "^# phi_reading: the paper's rho = 0\\.101 read with a the diameter \\(paper density 'diameter', phi = rho/8\\)"
@@ -73,6 +73,16 @@ add_test(NAME cli_sim_docs_late_flow_not_cluster
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sim_docs_late_flow_not_cluster PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
   "flow_energy_fraction = 0[.]479[0-9]* .*S_kmin = 1[.]87[0-9]* .*cell_density_variance = 0[.]92[0-9]* .*local_temperature_ratio = 0[.]51[0-9]*")
+# docs/sim.md: friction cools elastic rough spheres, so the budget of Eq. (18) lets this run (Haff's law with eps = 1
+# refused it as 1e18 collisions per particle; it takes about a second).
+roughcool_cli_test(sim_elastic_rough_long_run_within_budget 0 "\"tau_max\":1e\\+?18" sim --eps 1 --tau-max 1e18 --out sim_eps1_long --force --json)
+# A run whose files could not be written at the end (timeseries.csv a directory) left its checkpoint, and the rerun
+# was refused with --force as the way out, which runs it again: the message says --resume writes them, and it does.
+add_test(NAME cli_sim_failed_write_resumes_without_rerun
+  COMMAND bash -c "rm -rf failed_write && mkdir -p failed_write/timeseries.csv && { $<TARGET_FILE:roughcool> sim --N 200 --tau-max 1 --out failed_write 2>&1 >/dev/null; echo \" exit=$?\"; } && rmdir failed_write/timeseries.csv && $<TARGET_FILE:roughcool> sim --N 200 --tau-max 1 --out failed_write --resume >/dev/null && echo resumed=$(grep -c '^1,' failed_write/timeseries.csv)"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_sim_failed_write_resumes_without_rerun PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION
+  "the same command with --resume writes the files without running again.* exit=2.*resumed=1")
 return()
 endif()
 

@@ -20,7 +20,7 @@ roughcool_cli_test(sonine_trajectory 0 "^10000,2\\.657559[0-9]*e-06,"
 # Bad input: one line naming the option and its range, exit 2.
 roughcool_cli_test(sonine_bad_eps 2 "--eps: eps = 1\\.5 is out of range: allowed \\[0, 1\\]" sonine --eps 1.5)
 roughcool_cli_test(sonine_bad_tol 2 "--rel-tol: rel_tol = 0 is out of range: allowed \\[1e-14, 1e-2\\]" sonine --rel-tol 0)
-roughcool_cli_test(sonine_bad_r0 2 "--r0: r0 = 0 is out of range: allowed \\(0, 1e6\\]" sonine --r0 0 --tau-max 10)
+roughcool_cli_test(sonine_bad_r0 2 "--R0: r0 = 0 is out of range: allowed \\(0, 1e6\\]" sonine --R0 0 --tau-max 10)
 roughcool_cli_test(sonine_bad_mu 2 "--mu" sonine --mu -1)
 # docs/sonine.md: every command in it is run and every line shown below it must be in its output.
 add_test(NAME cli_sonine_doc_current
@@ -40,7 +40,7 @@ roughcool_cli_test(sonine_trajectory_json 0 "\"columns\":\\[\"tau\",\"T\",\"R\",
 # q = 1e-12 (inside the material's range) ran for minutes and q = 1e-4 failed late on the quadrature's tolerance:
 # refused up front with the range the Sonine theory resolves.
 roughcool_cli_test(sonine_tiny_q_refused 2 "--q: q = 1e-12 is out of range: allowed \\[1e-3, 2/3\\] for the Sonine theory" sonine --q 1e-12)
-roughcool_cli_test(sonine_q_1e-4_refused 2 "--q: q = 0.0001 is out of range: allowed \\[1e-3, 2/3\\]" sonine --q 1e-4 --r0 1)
+roughcool_cli_test(sonine_q_1e-4_refused 2 "--q: q = 0.0001 is out of range: allowed \\[1e-3, 2/3\\]" sonine --q 1e-4 --R0 1)
 roughcool_cli_test(sonine_q_1e-3_runs 0 "a20" sonine --q 1e-3)
 # --tau-max 1e300 was refused naming no option and quoting a point inside the grid (tau = 1412537544622.7554).
 roughcool_cli_test(sonine_tau_max_range 2 "--tau-max: tau_max = 1e\\+300 is out of range: allowed \\(--tau-min, 1e12\\]" sonine --tau-max 1e300)

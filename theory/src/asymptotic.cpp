@@ -12,6 +12,7 @@
 
 #include "roughcool/theory/detail/asymptotic_series.hpp"
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 namespace roughcool {
 

@@ -518,6 +518,34 @@ CoolingResult cool(const Material& m, double T0, double R0, std::span<const doub
   return r;
 }
 
+double hcs_collisions_per_particle(const Material& m, double T0, double R0, double tau) {
+  validate(m);
+  if (!(T0 > 0.0 && std::isfinite(T0))) throw InvalidParameter("T0", "(0, inf)", T0);
+  if (!(tau >= 0.0 && std::isfinite(tau))) throw InvalidParameter("tau", "[0, inf)", tau);
+  const double u0 = std::sqrt(T0), tau0 = std::min(tau, 1e-6 / u0);
+  double integral = u0 * tau0;  // sqrt(T) stays sqrt(T0) to O(tau0) before the first point
+  if (tau > tau0) {
+    // Simpson's rule in ln tau, 20 points per decade: at late times sqrt(T) tau is nearly constant in ln tau.
+    const int intervals = 2 * (1 + static_cast<int>(10.0 * std::log10(tau / tau0)));
+    const auto taus = log_spaced(tau0, tau, intervals + 1);
+    CoolingOptions o;
+    o.rtol = 1e-6;
+    try {
+      const auto r = cool(m, T0, R0, taus, o);
+      const double h = std::log(tau / tau0) / intervals;
+      const auto f = [&](std::size_t i) { return std::sqrt(r.points[i].T) * r.points[i].tau; };
+      double sum = f(0) + f(r.points.size() - 1);
+      for (std::size_t i = 1; i + 1 < r.points.size(); ++i) sum += (i % 2 == 1 ? 4.0 : 2.0) * f(i);
+      integral += h / 3.0 * sum;
+    } catch (const InvalidParameter&) {
+      // Haff's law: sqrt(T) = sqrt(T0) / (1 + g sqrt(T0) tau), g = (1 - eps^2)/8.
+      const double g = (1.0 - m.eps * m.eps) / 8.0;
+      integral = g * u0 * tau < 1e-8 ? u0 * tau : std::log1p(g * u0 * tau) / g;
+    }
+  }
+  return 0.75 * integral;
+}
+
 Provenance cooling_provenance(const Material& m, double T0, double R0, const CoolingOptions& o,
                               const CoolingResult& r) {
   Provenance meta = Provenance::for_command("cool");

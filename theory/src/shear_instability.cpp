@@ -6,12 +6,11 @@
 #include <numbers>
 
 #include "roughcool/theory/asymptotic.hpp"
+#include "roughcool/theory/enskog.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
 
 namespace roughcool {
-
-double carnahan_starling_chi(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi)); }
 
 double box_side(std::uint64_t N, double phi) {
   return std::cbrt(static_cast<double>(N) * std::numbers::pi / (6.0 * phi));
@@ -63,7 +62,7 @@ ShearInstability shear_instability(const Material& m, double phi, double ratio) 
   if (!(ratio >= 0.0 && ratio <= 1e12)) throw InvalidParameter("ratio T_rot/T_tr", "[0, 1e12]", ratio);
   ShearInstability s;
   s.phi = phi;
-  s.chi = carnahan_starling_chi(phi);
+  s.chi = carnahan_starling_g(phi);
   s.ratio = ratio;
   // dT/dtau = T^{3/2} a_T with tau = nu sqrt(T_tr(0)) t, nu = (16/3) sqrt(pi) a^2 n chi: zeta = -nu a_T sqrt(T), and
   // nu / nu0 = (5/3) chi.

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "roughcool/theory/error.hpp"
+#include "roughcool/theory/collision.hpp"  // abs_cot_gamma0, Eq. (6)
 
 namespace roughcool {
 

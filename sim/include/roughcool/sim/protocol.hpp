@@ -38,6 +38,15 @@ struct Observables {
   double collisions_per_particle = 0;   ///< since the start of the cooling run
 };
 
+/// The work of a run by some model of its cooling: collisions per particle from tau = 0 to a given tau (increasing),
+/// and the model's name for messages. The engines depend on the collision rule only, so the caller supplies it
+/// (the toolkit's commands integrate Eq. (18): hcs_collisions_per_particle in theory/cooling.hpp); without one,
+/// Haff's law with the material's eps (haff_collision_estimate).
+struct CollisionEstimate {
+  std::function<double(double tau)> per_particle;
+  std::string model;
+};
+
 /// Where a run stops and what it writes: the time-series grid, snapshot times and the output directory.
 struct SeriesOptions {
   double tau_max = 100.0;             ///< > 0
@@ -45,6 +54,7 @@ struct SeriesOptions {
   double tau_first = 0.01;            ///< first nonzero grid point, in (0, tau_max]
   std::vector<double> snapshot_tau;   ///< strictly increasing, in (0, tau_max]
   std::string dir;                    ///< directory for snapshots (and checkpoints); "" = write nothing
+  CollisionEstimate cost;             ///< the run budget's model of the work; empty = Haff's law with eps
 };
 
 /// Throws InvalidParameter for bad options (tau_first must not exceed tau_max).
@@ -166,17 +176,24 @@ std::vector<std::vector<double>> replica_means(const std::vector<Result>& result
 /// Most collisions one command may ask for, all replicas together: about four months at 1e6 collisions per second.
 inline constexpr double max_run_collisions = 1e13;
 /// Collisions per particle from tau = 0 to tau_max on Haff's law with restitution eps, (3/4) ln(1 + g tau) / g with
-/// g = (1 - eps^2)/8 ((3/4) tau for eps = 1): each particle collides (3/4) sqrt(T) times per unit tau. An estimate of
-/// a run's work: friction dissipates more, a large initial spin feeds T for a while.
+/// g = (1 - eps^2)/8 ((3/4) tau for eps = 1): each particle collides (3/4) sqrt(T) times per unit tau. Friction
+/// dissipates more (far more where eps is close to 1); a large initial spin feeds T for a while.
 double haff_collisions_per_particle(double eps, double tau_max);
-/// Collisions of a whole run by that estimate: N particles in each of `replicas` runs, `setup_per_particle`
-/// collisions per particle before tau = 0 (the event-driven equilibration).
-double estimated_run_collisions(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle = 0.0);
+/// haff_collisions_per_particle as a CollisionEstimate.
+CollisionEstimate haff_collision_estimate(double eps);
+/// `estimate`, or Haff's law with eps when it is empty.
+CollisionEstimate estimate_or_haff(const CollisionEstimate& estimate, double eps);
+/// Collisions of a whole run: N particles in each of `replicas` runs to tau_max by `estimate`, plus
+/// `setup_per_particle` collisions per particle before tau = 0 (the event-driven equilibration); a collision counts
+/// for both its particles, so that is N (setup + estimate) / 2 per replica.
+double estimated_run_collisions(std::size_t N, const CollisionEstimate& estimate, double tau_max, int replicas,
+                                double setup_per_particle = 0.0);
 /// InvalidParameter naming tau-max, with the longest run that stays within max_run_collisions, when N particles in
-/// each of `replicas` runs would make more collisions than that by the estimate above, after `setup_per_particle`
+/// each of `replicas` runs would make more collisions than that by `estimate`, after `setup_per_particle`
 /// collisions per particle before tau = 0 (the event-driven equilibration); naming equilibration when that alone
 /// takes more than half the budget.
-void check_run_cost(std::size_t N, double eps, double tau_max, int replicas, double setup_per_particle = 0.0);
+void check_run_cost(std::size_t N, const CollisionEstimate& estimate, double tau_max, int replicas,
+                    double setup_per_particle = 0.0);
 /// InvalidParameter unless replicas in [1, max_replicas] and threads >= 0.
 void validate_replicas(int replicas, int threads);
 

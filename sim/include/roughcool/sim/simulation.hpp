@@ -17,6 +17,7 @@
 
 #include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/collision.hpp"
+#include "roughcool/theory/enskog.hpp"  // Eq. (19), the Enskog factor of nu
 #include "roughcool/theory/enum_names.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/material.hpp"
@@ -89,9 +90,6 @@ inline constexpr double min_phi = 1e-4;
 
 /// Largest volume fraction the simple-cubic lattice start accepts for N spheres.
 double max_lattice_phi(std::size_t N);
-
-/// Carnahan-Starling pair correlation at contact, g(a) = (1 - phi/2)/(1 - phi)^3.
-inline double carnahan_starling_g(double phi) { return (1.0 - 0.5 * phi) / ((1.0 - phi) * (1.0 - phi) * (1.0 - phi)); }
 
 /// nu = (16/3) sqrt(pi/m) a^2 n g(a) (docs/theory.md, units): tau = nu sqrt(T_tr(0)) t. Units a = m = 1.
 double collision_nu(double phi);

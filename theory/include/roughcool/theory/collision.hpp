@@ -37,6 +37,12 @@ struct CollisionOutcome {
   double energy_change = 0; ///< total kinetic energy after minus before (<= 0), from the closed formula
 };
 
+/// |cot gamma0| of Eq. (6): the sliding/sticking boundary. 0 for mu = inf, inf for mu = 0.
+inline double abs_cot_gamma0(const Material& m) {
+  if (std::isinf(m.mu)) return 0.0;
+  return 2.0 * eta0(m) / ((1.0 + m.eps) * m.mu);
+}
+
 /// Contact-point relative velocity g = v12 + (a/2) n x (w1 + w2).
 inline Vec3 contact_velocity(const PairState& p, const Vec3& n, double a) {
   return (p.v1 - p.v2) + 0.5 * a * n.cross(p.w1 + p.w2);

@@ -81,6 +81,13 @@ double min_rtol(OdeMethod method);
 CoolingResult cool(const Material& m, double T0, double R0, std::span<const double> tau_out,
                    const CoolingOptions& o);
 
+/// Collisions per particle from tau = 0 to tau in the homogeneous cooling state of Eq. (18) started at (T0, R0): a
+/// particle collides (3/4) sqrt(T) times per unit tau (the Enskog frequency 4 sqrt(pi) a^2 n g(a) sqrt(T/m) over
+/// nu = (16/3) sqrt(pi/m) a^2 n g(a)), integrated along cool() to about 1e-5. What a simulation of that state costs:
+/// friction makes it far less than Haff's law with eps alone where eps is close to 1. Where cool() refuses the
+/// inputs, Haff's law with eps is used.
+double hcs_collisions_per_particle(const Material& m, double T0, double R0, double tau);
+
 /// How the packing fraction enters Eq. (18), as every cooling output records it (key phi_reading).
 inline constexpr const char* cooling_packing_fraction_note =
     "the packing fraction does not enter: tau = nu sqrt(T_tr(0)) t is the paper's time unit, and the Enskog factor "

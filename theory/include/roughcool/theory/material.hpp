@@ -29,10 +29,4 @@ inline double beta_of_eta(double eta, double q) { return 2.0 * (1.0 + q) * eta /
 inline double eta0(const Material& m) { return eta_of_beta(m.beta0, m.q); }
 inline double eta_min(const Material& m) { return eta_of_beta(m.beta_min, m.q); }
 
-/// |cot gamma0| of Eq. (6): the sliding/sticking boundary. 0 for mu = inf, inf for mu = 0.
-inline double abs_cot_gamma0(const Material& m) {
-  if (std::isinf(m.mu)) return 0.0;
-  return 2.0 * eta0(m) / ((1.0 + m.eps) * m.mu);
-}
-
 }  // namespace roughcool

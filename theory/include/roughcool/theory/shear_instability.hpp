@@ -24,9 +24,6 @@
 
 namespace roughcool {
 
-/// Carnahan-Starling pair correlation at contact, chi = (1 - phi/2) / (1 - phi)^3.
-double carnahan_starling_chi(double phi);
-
 /// Side of the periodic cube holding N spheres of diameter 1 at packing fraction phi: (N pi / (6 phi))^(1/3).
 double box_side(std::uint64_t N, double phi);
 
