@@ -5,9 +5,11 @@
 // with fixed seeds, and each requires the standard error to be small against the value, so that it can fail.
 #include "roughcool/theory/tagged_spinner.hpp"
 
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <array>
 #include <numbers>
 
 #include "fixtures.hpp"
@@ -227,6 +229,127 @@ TEST_CASE("tail_theory: a floor below which beta may not fall restores a spin-pr
   REQUIRE(t.escapes.has_value());
   CHECK(t.growth == Approx(0.5 * (-t.a_T + t.limit.spread_slope - 2 * t.limit.slope)).epsilon(1e-15));
   CHECK_FALSE(*t.escapes);
+}
+
+namespace {
+
+// Direct integration of one tagged spin through the bulk's cooling, in physical time: RK4 in ln tau of
+// (ln T, ln R) under Eq. (18) (hcs_reduced_rates) and of ln <s^2> under d<s^2>/dtau = tagged_spin_rates(T, R, s),
+// from the HCS state (tau0, T0, R0 = k T0) at 40 steps per decade. Neither the threshold nor the kept spin nor the
+// crossover of tail_theory enters. `stop(tau, T, R, s2)` ends the run early (returns true).
+struct DirectSpin {
+  double tau = 0, T = 0, R = 0, s2 = 0;
+};
+template <class Stop>
+DirectSpin integrate_spin(const Material& m, double tau0, double T0, double R0, double s0, double tau_end, Stop stop) {
+  const auto rhs = [&](double x, const std::array<double, 3>& y) {
+    const double tau = std::exp(x), T = std::exp(y[0]), R = std::exp(y[1]), s2 = std::exp(y[2]);
+    const ReducedRates r = hcs_reduced_rates(m, R / (m.q * T));
+    const double sT = std::sqrt(T);
+    return std::array<double, 3>{tau * sT * r.trans, tau * sT * T * r.rot / R,
+                                 tau * tagged_spin_rates(m, T, R, std::sqrt(s2)).energy / s2};
+  };
+  std::array<double, 3> y{std::log(T0), std::log(R0), 2 * std::log(s0)};
+  double x = std::log(tau0);
+  const int n = static_cast<int>(std::ceil(40 * std::log10(tau_end / tau0)));
+  const double h = (std::log(tau_end) - x) / n;
+  const auto add = [](const std::array<double, 3>& a, double c, const std::array<double, 3>& b) {
+    return std::array<double, 3>{a[0] + c * b[0], a[1] + c * b[1], a[2] + c * b[2]};
+  };
+  for (int i = 0; i < n; ++i) {
+    const auto k1 = rhs(x, y), k2 = rhs(x + h / 2, add(y, h / 2, k1)), k3 = rhs(x + h / 2, add(y, h / 2, k2)),
+               k4 = rhs(x + h, add(y, h, k3));
+    for (int j = 0; j < 3; ++j) y[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    x += h;
+    if (stop(std::exp(x), std::exp(y[0]), std::exp(y[1]), std::exp(y[2]))) break;
+  }
+  return {std::exp(x), std::exp(y[0]), std::exp(y[1]), std::exp(y[2])};
+}
+
+}  // namespace
+
+TEST_CASE("rough_phase_escape: a point that escapes and one that does not, checked by direct integration") {
+  // Two points of the beta0 = 0.5 phase line: eps = 0.6 (mu2 = 0.5) and mu = 0.6, 1.2 above it, each with a row at
+  // mu = inf. A typical sample of 1e6 spheres at (0.6, 0.6) holds one escapee (N P = 1.39).
+  const std::vector<FoldPoint> line{mu1_fold(0.6, 0.5, 0.4)};
+  const auto pts = rough_phase_escape(line, {0.3, 0.6, 1.2}, 1e6);
+  REQUIRE(pts.size() == 3);  // mu = 0.3 lies below mu2 = 0.5: not the rough phase
+  CHECK(pts[0].mu == 0.6);
+  CHECK(pts[1].mu == 1.2);
+  CHECK(std::isinf(pts[2].mu));
+  for (const EscapePoint& e : pts) CHECK(e.mu2 == Approx(0.5).epsilon(1e-15));  // Eq. (27) at eps = 0.6
+
+  // mu = inf: constant beta, whose impulse grows with the spin. A spin 20 times the bulk's rms, followed directly,
+  // falls back into the bulk within three decades of tau.
+  const EscapePoint& cb = pts[2];
+  REQUIRE(cb.tail.escapes.has_value());
+  CHECK_FALSE(*cb.tail.escapes);
+  CHECK_FALSE(cb.intermediate_asymptote());
+  {
+    const TailTheory& t = cb.tail;
+    const Material m = make(0.6, infinity, 0.5);
+    const DirectSpin d = integrate_spin(m, t.tau0, t.T0, t.k * t.T0, 20 * t.rms_spin0, 1e3 * t.tau0,
+                                        [](double, double, double, double) { return false; });
+    const double rms = std::sqrt(3 * d.R / (m.q / 4));
+    CHECK(std::sqrt(d.s2) / rms < 1.5);
+  }
+
+  // mu = 0.6: escape. Spins 10 % above and below the threshold, followed directly for four decades of tau: the one
+  // above gains on the bulk's rms spin by more than a factor 10 and levels off (it keeps a finite spin), the one
+  // below ends within a factor 1.5 of the bulk's rms.
+  const EscapePoint& ep = pts[0];
+  REQUIRE(ep.tail.escapes.has_value());
+  CHECK(*ep.tail.escapes);
+  REQUIRE(ep.tail.threshold.has_value());
+  const TailTheory& t = ep.tail;
+  const Material m = make(0.6, 0.6, 0.5);
+  const auto never = [](double, double, double, double) { return false; };
+  const double I = m.q / 4;
+  const DirectSpin above = integrate_spin(m, t.tau0, t.T0, t.k * t.T0, 1.1 * *t.threshold * t.rms_spin0,
+                                          1e4 * t.tau0, never);
+  const DirectSpin above_3 = integrate_spin(m, t.tau0, t.T0, t.k * t.T0, 1.1 * *t.threshold * t.rms_spin0,
+                                            1e3 * t.tau0, never);
+  const DirectSpin below = integrate_spin(m, t.tau0, t.T0, t.k * t.T0, 0.9 * *t.threshold * t.rms_spin0,
+                                          1e4 * t.tau0, never);
+  const auto rel = [&](const DirectSpin& d) { return std::sqrt(d.s2) / std::sqrt(3 * d.R / I); };
+  CHECK(rel(above) > 10 * 1.1 * *t.threshold);
+  CHECK(std::sqrt(above.s2 / above_3.s2) == Approx(1).epsilon(0.05));
+  CHECK(rel(below) < 1.5);
+
+  // The crossover of a typical sample of 1e6: its one escapee sits at the quantile 0.5/N of the Maxwell
+  // distribution of |omega| at tau0; followed directly, its rotational energy (I/2) s^2 / N reaches the bulk's
+  // (3/2) R at some tau. tail_theory's crossover_tau_N uses the spin kept for ever, below the spin on the way, so it
+  // is an upper bound: the direct crossover lies below it, and within 5 % (the escapee is near its kept spin by
+  // then).
+  REQUIRE(ep.intermediate_asymptote());
+  const double tx = *t.samples.front().crossover_tau;
+  const boost::math::chi_squared chi3(3.0);
+  const double sig_w = std::sqrt(t.k * t.T0 / I);
+  const double s0 = sig_w * std::sqrt(boost::math::quantile(boost::math::complement(chi3, 0.5 / 1e6)));
+  REQUIRE(s0 > *t.threshold * t.rms_spin0);
+  // The crossover between two steps: linear interpolation of ln(escaped / bulk energy) in ln tau.
+  double prev_x = std::log(t.tau0), prev_g = std::log(0.5 * I * s0 * s0 / 1e6 / (1.5 * t.k * t.T0)), x_cross = 0;
+  integrate_spin(m, t.tau0, t.T0, t.k * t.T0, s0, 1e3 * tx, [&](double tau, double, double R, double s2) {
+    const double x = std::log(tau), g = std::log(0.5 * I * s2 / 1e6 / (1.5 * R));
+    if (g >= 0) x_cross = prev_x + (x - prev_x) * (-prev_g) / (g - prev_g);
+    prev_x = x, prev_g = g;
+    return g >= 0;
+  });
+  const double cross = std::exp(x_cross);
+  INFO("direct crossover " << cross << ", tail_theory " << tx);
+  CHECK(cross < 1.002 * tx);
+  CHECK(cross > 0.95 * tx);
+  // mu = 1.2: the tail escapes, but the threshold is far out and a typical sample of 1e6 holds no escapee.
+  CHECK(*pts[1].tail.escapes);
+  CHECK_FALSE(pts[1].intermediate_asymptote());
+  CHECK(pts[1].tail.samples.front().expected_escapees < 0.5);
+}
+
+TEST_CASE("rough_phase_escape refuses a sample size or friction outside its range") {
+  const std::vector<FoldPoint> line{mu1_fold(0.6, 0.5, 0.4)};
+  CHECK_THROWS_WITH(rough_phase_escape(line, {0.6}, 0.5), Catch::Contains("N = 0.5"));
+  CHECK_THROWS_WITH(rough_phase_escape(line, {infinity}, 1e6), Catch::Contains("mu"));
+  CHECK_THROWS_WITH(rough_phase_escape(line, {-1.0}, 1e6), Catch::Contains("mu"));
 }
 
 TEST_CASE("tail_theory and tagged_spin_rates refuse bad input naming the parameter") {

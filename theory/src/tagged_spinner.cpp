@@ -383,4 +383,29 @@ TailTheory tail_theory(const Material& m, const TailOptions& opt) {
   return t;
 }
 
+std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
+                                            double size) {
+  if (!(size >= 1.0 && size <= 1e15)) throw InvalidParameter("N", "[1, 1e15] (sample size)", size);
+  for (double x : mu)
+    if (!(x > 0.0 && x < infinity)) throw InvalidParameter("mu", "(0, inf) (friction values of the rough phase)", x);
+  TailOptions opt;
+  opt.sizes = {size};
+  std::vector<EscapePoint> out;
+  for (const FoldPoint& p : line) {
+    std::vector<double> here;
+    for (double x : mu)
+      if (x > p.mu2) here.push_back(x);
+    here.push_back(infinity);
+    for (double x : here) {
+      EscapePoint e;
+      e.eps = p.eps, e.beta0 = p.beta0, e.q = p.q, e.mu1 = p.mu1, e.mu2 = p.mu2, e.mu = x;
+      Material m;
+      m.eps = p.eps, m.beta0 = p.beta0, m.q = p.q, m.mu = x;
+      e.tail = tail_theory(m, opt);
+      out.push_back(std::move(e));
+    }
+  }
+  return out;
+}
+
 }  // namespace roughcool

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/phase_boundary.hpp"
 
 namespace roughcool {
 
@@ -78,6 +79,24 @@ struct TailTheory {
 
 /// Throws InvalidParameter for a bad material or options.
 TailTheory tail_theory(const Material& m, const TailOptions& opt = {});
+
+/// The tail theory over the rough phase of a phase diagram (roughcool phase --escape, docs/phase.md): one point per
+/// point of a phase line and friction value above that point's mu2, and one at mu = inf.
+struct EscapePoint {
+  double eps = 0, beta0 = 0, q = 0.4;
+  double mu1 = 0, mu2 = 0;  ///< the phase line at this point
+  double mu = 0;            ///< > mu2: the rough phase of Eq. (23); inf = constant beta0
+  TailTheory tail;          ///< tail_theory with the one sample size of rough_phase_escape
+  /// A typical sample of the size holds an escapee whose energy overtakes the bulk's: the rough phase's constant R/T
+  /// is then only an intermediate asymptote of that sample.
+  bool intermediate_asymptote() const { return !tail.samples.empty() && tail.samples.front().crossover_tau.has_value(); }
+};
+
+/// For each point of `line` and each value of `mu` above its mu2 (then mu = inf), tail_theory of that material
+/// (beta_min = -1: the phase lines are those of Eq. (23), which has no floor) with the one sample size `size`.
+/// Costs about 0.25 s of one core per point. Throws InvalidParameter: size outside [1, 1e15], a mu not in (0, inf).
+std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
+                                            double size);
 
 namespace detail {
 /// tagged_spin_rates at T = 1, bath ratio k = R/T, spin s, without validation (what tail_theory calls).
