@@ -32,6 +32,15 @@ add_test(NAME cli_sonine_dsmc
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sonine_dsmc.sh $<TARGET_FILE:roughcool> 20000 2
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sonine_dsmc PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "closer to DSMC than the Gaussian one at all 6 states")
+# The three cheapest of those states (constant beta0 = 0.5 and -0.5, and Coulomb friction with a floor) at 50000 x 4
+# replicas: the Sonine values within 4 DSMC standard errors plus the first Sonine approximation's truncation
+# allowance, and a02 resolved from the Gaussian 0 (about 12 s of CPU).
+add_test(NAME cli_sonine_dsmc_standard_errors
+  COMMAND env SE_TOLERANCE=1 SONINE_DSMC_OUT=sonine_dsmc_se bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sonine_dsmc.sh
+          $<TARGET_FILE:roughcool> 50000 4 "0.9 inf 0.5 -1" "0.9 inf -0.5 -1" "0.8 1.0 0.2 -0.3"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_sonine_dsmc_standard_errors PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "within 4 standard errors plus the truncation allowance")
 # A trajectory whose cumulant runs away stops and says so in its metadata.
 roughcool_cli_test(sonine_trajectory_breaks 0 "# closure: a cumulant reached [0-9.]+, beyond 1: the closure breaks"
   sonine --eps 0.9 --mu 0.12 --beta0 0.5 --tau-max 1e4 --points 5)
