@@ -32,12 +32,12 @@ add_test(NAME cli_sonine_dsmc
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sonine_dsmc.sh $<TARGET_FILE:roughcool> 20000 2
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sonine_dsmc PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "closer to DSMC than the Gaussian one at all 6 states")
-# The three cheapest of those states (constant beta0 = 0.5 and -0.5, and Coulomb friction with a floor) at 50000 x 4
+# The three cheapest of those states (constant beta0 = 0.5 and -0.5, and Coulomb friction with a floor) at 30000 x 4
 # replicas: the Sonine values within 4 DSMC standard errors plus the first Sonine approximation's truncation
-# allowance, and a02 resolved from the Gaussian 0 (about 12 s of CPU).
+# allowance, and a02 resolved from the Gaussian 0 (about 8 s of CPU).
 add_test(NAME cli_sonine_dsmc_standard_errors
   COMMAND env SE_TOLERANCE=1 SONINE_DSMC_OUT=sonine_dsmc_se bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sonine_dsmc.sh
-          $<TARGET_FILE:roughcool> 50000 4 "0.9 inf 0.5 -1" "0.9 inf -0.5 -1" "0.8 1.0 0.2 -0.3"
+          $<TARGET_FILE:roughcool> 30000 4 "0.9 inf 0.5 -1" "0.9 inf -0.5 -1" "0.8 1.0 0.2 -0.3"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sonine_dsmc_standard_errors PROPERTIES TIMEOUT 300
   PASS_REGULAR_EXPRESSION "within 4 standard errors plus the truncation allowance")

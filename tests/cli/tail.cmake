@@ -28,3 +28,10 @@ roughcool_cli_test(tail_intermediate_phase 0 "\"escapes\":true,.*\"hcs\":\\{\"k\
 roughcool_cli_test(tail_smooth_phase 0 "\"escapes\":null,\"reason\":\"the bulk reaches no stationary R/T" tail --eps 0.9 --mu 1e-6 --beta0 0.5 --json)
 # A bulk that does not cool (eps = 1, beta0 = 1, mu = inf conserves energy).
 roughcool_cli_test(tail_no_cooling 0 "\"escapes\":null,\"reason\":\"the bulk does not cool" tail --eps 1 --mu inf --beta0 1 --json)
+# The tail theory against DSMC (docs/tail.md, Sec. 7; the tables there are this script at 1e5 x 8 and 1e6 x 4 to
+# tau = 1e6): here 20000 x 2 replicas to tau = 1e4 (about 5 s). The floor beta_min = -0.5, where the theory predicts
+# no escape, must show no fast spinner in any snapshot.
+add_test(NAME cli_tail_escape_dsmc
+  COMMAND env FLOOR_MUST_BE_EMPTY=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/escape_dsmc.sh $<TARGET_FILE:roughcool> 20000 2 100,1000,10000
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_tail_escape_dsmc PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "escape_dsmc: done")
