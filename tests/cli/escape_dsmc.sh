@@ -56,7 +56,7 @@ for scene in $scenes; do
         if (se != se) se = 0
         if (esc != "true") { np = "0 (no escape)"; pany = "0"; share = "0" }
         else {
-          np = sprintf("%.3g", n * P); pany = sprintf("%.3g", 1 - exp(-n * P))
+          np = sprintf("%.3g", n * P); pany = sprintf("%.3g", n * P < 1e-8 ? n * P : 1 - exp(-n * P))
           if (M == "null" || tau <= tau0) share = "-"
           else { x = 1 - aT * sqrt(T0) * (tau - tau0) / 2; r = M * x * x; share = sprintf("%.3g", r / (1 + r)) }
         }
