@@ -112,10 +112,13 @@ AnalyzeResult run_analyze(const AnalyzeArgs& a) {
   Provenance meta = Provenance::for_command("analyze");
   meta.set("snapshots", a.files.size()).set("grid", a.options.grid);
   // The packing fraction of the analysed run (snapshots of one run share it); DSMC snapshots have no positions.
-  if (!snaps.empty() && !snaps.front().r.empty())
-    meta.set("phi", snaps.front().phi).set("box_length", snaps.front().box_length);
+  const compare::SnapshotPackingFraction phi = compare::packing_fraction_of(snaps.front());
+  if (phi.phi)
+    meta.set("phi", *phi.phi);
   else
-    meta.set("phi", "not applicable: no positions (DSMC, homogeneous)");
+    meta.set("phi", phi.note);
+  meta.set("phi_source", phi.note);
+  if (!snaps.front().r.empty()) meta.set("box_length", snaps.front().box_length);
   meta.set("method", "moments, KS tests and census of the spins; cell averages and Fourier modes at 2 pi/L "
                      "(docs/analyze.md)");
   AnalyzeResult r{compare::analysis_json(an), meta, std::nullopt};

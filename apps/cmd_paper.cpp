@@ -81,7 +81,7 @@ void write_paper(const PaperResult& r, const PaperArgs& a) {
 }
 
 void add_paper_options(CLI::App& c, PaperArgs& a) {
-  c.add_flag("--quick", a.config.quick, "the short version: 2 replicas, runs a decade shorter (about 1-2 minutes)");
+  c.add_flag("--quick", a.config.quick, "the short version: 2 replicas, runs a decade shorter (about 40 s of CPU time)");
   c.add_option("-o,--out", a.config.out_dir, "output directory: index.html, report.md, images, runs/")->required();
   c.add_option("--replicas", a.config.replicas,
                "replicas of every simulation: " + compare::paper_replicas_range())

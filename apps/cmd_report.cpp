@@ -64,6 +64,19 @@ ReportResult run_report(const ReportArgs& a) {
   return {report};
 }
 
+// What analyze measured on the final snapshots; NaN (fewer than two replicas) as null.
+nlohmann::ordered_json snapshot_json(const compare::SnapshotSummary& s) {
+  const auto n = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  return {{"replicas", s.replicas},
+          {"flow_energy_fraction_median", n(s.flow_median)},
+          {"flow_energy_fraction_spread", n(s.flow_spread)},
+          {"homogeneous_replicas", s.homogeneous},
+          {"fast_spinner_share_median", n(s.fast_share_median)},
+          {"fast_spinner_share_spread", n(s.fast_share_spread)},
+          {"lognormal_consistent_replicas", s.lognormal_consistent},
+          {"spin_replicas", s.spin_replicas}};
+}
+
 void write_report(const ReportResult& r, const ReportArgs& a) {
   const compare::Report& report = *r.report;
   const compare::ReportConfig& c = report.config();
@@ -82,6 +95,7 @@ void write_report(const ReportResult& r, const ReportArgs& a) {
                                 {"R_sim", last.R_sim}, {"R_se", se(last.R_se)}, {"R_theory", last.R_theory},
                                 {"spin_kurtosis", report.spin().kurtosis_component},
                                 {"spin_top1_energy_share", report.spin().top1_energy_fraction},
+                                {"snapshots", snapshot_json(report.snapshots())},
                                 {"collisions", report.collisions()}});
     return;
   }

@@ -35,7 +35,10 @@ struct SimArgs : CommandArgs {
   bool json = false;
   bool force = false;
   std::size_t N = 3250;
-  sim::PaperDensity paper_density = sim::PaperDensity::radius;  ///< the reading of --paper-density (default phi)
+  /// The reading of the paper's density the default packing fraction is (--paper-density): the diameter one, which
+  /// the paper's figures support (docs/compare.md), as in report and paper.
+  sim::PaperDensity paper_density = sim::PaperDensity::diameter;
+  SimArgs() { p.phi = sim::paper_packing_fraction(paper_density); }
   PlotOptions plot;
 };
 
@@ -234,12 +237,12 @@ void add_sim_options(CLI::App& cmd, SimArgs& args) {
       ->capture_default_str();
   c->add_option("--phi", o->p.phi,
                 "volume fraction N (pi/6) a^3 / L^3, in [1e-4, lattice limit] (simple-cubic lattice start); the "
-                "default 0.101 is the paper's rho read with a the radius")
+                "default 0.012625 is the paper's rho = 0.101 read with a the diameter (--paper-density diameter)")
       ->capture_default_str();
   add_enum_option(*c, "--paper-density", o->paper_density,
                   "the packing fraction of a reading of the paper's rho = 0.101 instead of --phi: diameter (a the "
-                  "diameter, as the paper defines it: phi = 0.012625) or radius (phi = 0.101); every output records "
-                  "phi and phi_reading");
+                  "diameter, as the paper defines it: phi = 0.012625, the default) or radius (phi = 0.101); every "
+                  "output records phi and phi_reading");
   c->add_option("--cohesion", o->kappa,
                 "cohesion kappa of Eq. (31) in units of sqrt(T_tr(0))^(6/5) (velocities in units of the thermal "
                 "speed at the switch); 0 = plain Coulomb friction")

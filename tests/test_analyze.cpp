@@ -232,3 +232,28 @@ TEST_CASE("analyze: the snapshots of a short event-driven run are homogeneous an
   // Early in the cooling the translational velocities stay close to Gaussian (|a20| of order 0.01 in theory).
   CHECK(get(j, "velocity", "v_kurtosis") == Approx(3.0).margin(0.3));
 }
+
+TEST_CASE("analyze: the packing fraction of a snapshot without positions is the recorded one, or said to be absent") {
+  // With positions: the snapshot's own.
+  Snapshot a = maxwellian(100, 10.0, 1);
+  a.phi = 0.0523;
+  CHECK(packing_fraction_of(a).phi == 0.0523);
+  // An event-driven snapshot of the binary format (no positions) whose provenance records phi: that value, not
+  // "not applicable".
+  Snapshot b = maxwellian(100, 0.0, 1);
+  b.provenance = "program: roughcool\ncommand: sim\nmodel: walton\nN: 100\nphi: 0.101\ntc: 0\n";
+  const auto pb = packing_fraction_of(b);
+  REQUIRE(pb.phi.has_value());
+  CHECK(*pb.phi == 0.101);
+  CHECK_THAT(pb.note, Catch::Matchers::Contains("provenance"));
+  CHECK_THAT(pb.note, !Catch::Matchers::Contains("not applicable"));
+  // DSMC: not applicable. Nothing recorded: said so.
+  Snapshot c = b;
+  c.provenance = "program: roughcool\ncommand: dsmc\nphi_reading: does not enter\n";
+  CHECK_FALSE(packing_fraction_of(c).phi.has_value());
+  CHECK_THAT(packing_fraction_of(c).note, Catch::Matchers::StartsWith("not applicable: DSMC"));
+  Snapshot d = b;
+  d.provenance = "program: roughcool\ncommand: sim\nphi: many\n";
+  CHECK_FALSE(packing_fraction_of(d).phi.has_value());
+  CHECK_THAT(packing_fraction_of(d).note, Catch::Matchers::StartsWith("not recorded"));
+}

@@ -39,6 +39,37 @@ TEST_CASE("a figure record survives its JSON") {
   CHECK(to_json(g).dump() == to_json(f).dump());
 }
 
+TEST_CASE("an undetermined record with its MD-vs-DSMC verdict survives its JSON, and has no paper comparison") {
+  FigureResult f;
+  f.figure = 3;
+  f.verdict = verdict_undetermined;
+  f.sigma = 6.3;
+  f.dof = 1;
+  f.critical = paper_differs_critical(1);
+  f.md_vs_dsmc = verdict_undetermined;
+  f.md_vs_dsmc_sigma = 3.3;
+  f.md_vs_dsmc_dof = 4.5;
+  f.md_vs_dsmc_quantity = "R/theory";
+  f.as_in_paper.reset();
+  const auto j = to_json(f);
+  CHECK(j["as_in_paper"].is_null());
+  CHECK(j["md_vs_dsmc"] == "undetermined");
+  const FigureResult g = figure_from_json(j);
+  CHECK(g.verdict == verdict_undetermined);
+  CHECK_FALSE(g.as_in_paper.has_value());
+  CHECK(g.md_vs_dsmc_sigma == 3.3);
+  CHECK(g.dof == 1);
+  CHECK(to_json(g).dump() == j.dump());
+  // A theory figure has no MD-vs-DSMC verdict: null, read back as none.
+  FigureResult t;
+  t.verdict = verdict_agrees;
+  CHECK(to_json(t)["md_vs_dsmc"].is_null());
+  CHECK(figure_from_json(to_json(t)).md_vs_dsmc.empty());
+  auto bad = to_json(f);
+  bad["md_vs_dsmc"] = "maybe";
+  CHECK_THROWS_AS(figure_from_json(bad), InputError);
+}
+
 TEST_CASE("a record with an unknown verdict or missing fields is refused") {
   FigureResult f;
   f.verdict = verdict_agrees;
@@ -113,4 +144,25 @@ TEST_CASE("the sigma of a run with few replicas carry a caveat: the quick mode's
   c.quick = false;
   c.replicas = 0;
   CHECK(Paper(c).sigma_reliable());  // the full mode's 8
+}
+
+TEST_CASE("a page without plots says so above its verdict table") {
+  PaperConfig c;
+  c.quick = true;
+  c.out_dir = (fs::temp_directory_path() / "roughcool_test_paper_not_made").string();
+  const auto has = [](const std::vector<PageNote>& notes, const std::string& text) {
+    for (const auto& n : notes)
+      if (n.text.find(text) != std::string::npos) return n.caveat;
+    return false;
+  };
+  // Drawn: no such note.
+  CHECK_FALSE(has(Paper(c).page_notes(true), "no figure is drawn"));
+  // Skipped as asked (--no-plots), or no gnuplot: a caveat that names the scripts left instead.
+  c.plots = false;
+  CHECK(has(Paper(c).page_notes(false), "The plots were skipped as asked: no figure is drawn on this page"));
+  CHECK(has(Paper(c).page_notes(false), "gnuplot figNN.gp draws figNN.png"));
+  c.plots = true;
+  CHECK(has(Paper(c).page_notes(false), "gnuplot was not found: no figure is drawn"));
+  // The quick mode's caveat names the Student-t critical value of 2 replicas.
+  CHECK(has(Paper(c).page_notes(true), "Student's t critical value for 2 replicas, 236 σ"));
 }

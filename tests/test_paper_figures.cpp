@@ -106,3 +106,49 @@ TEST_CASE("the paper's printed transition values come from docs/paper-printed-va
   CHECK(find_paper_printed(7, "mu2") == nullptr);  // the Fig. 7 caption prints no mu2
   CHECK_THROWS(paper_printed(4, "mu1"));
 }
+
+TEST_CASE("the verdict rule: agrees within 3 standard errors, differs beyond Student's t critical value, undetermined between") {
+  using roughcool::compare::paper_differs_critical;
+  using roughcool::compare::paper_differs_probability;
+  using roughcool::compare::paper_verdict;
+  // The level: a normal deviation beyond 3 sigma, both sides: 0.0026998.
+  CHECK(paper_differs_probability() == Approx(0.0026997960632601866).epsilon(1e-12));
+  const double a = 1.0 - 0.5 * paper_differs_probability();
+  // One degree of freedom (2 replicas): Student's t is the Cauchy law, quantile tan(pi (a - 1/2)) = 235.8.
+  CHECK(paper_differs_critical(1) == Approx(std::tan(M_PI * (a - 0.5))).epsilon(1e-10));
+  CHECK(paper_differs_critical(1) == Approx(235.78).epsilon(1e-4));
+  // Two: F(t) = 1/2 + t / (2 sqrt(2 + t^2)), so t = u sqrt(2 / (1 - u^2)) with u = 2a - 1.
+  const double u = 2 * a - 1;
+  CHECK(paper_differs_critical(2) == Approx(u * std::sqrt(2 / (1 - u * u))).epsilon(1e-10));
+  // Many: the normal 3 sigma.
+  CHECK(paper_differs_critical(1e7) == Approx(3.0).epsilon(1e-5));
+  CHECK(paper_differs_critical(std::numeric_limits<double>::infinity()) == 3.0);
+  CHECK(std::isinf(paper_differs_critical(0)));
+  CHECK(paper_differs_critical(7) > 4.5);  // 8 replicas: still well above 3
+  // The quick mode's 2 replicas: 4.1 standard errors (Fig. 2 in the quick run) is undetermined, not a difference.
+  CHECK(std::string(paper_verdict(4.1, 1)) == "undetermined");
+  CHECK(std::string(paper_verdict(4.1, 1000)) == "differs");
+  CHECK(std::string(paper_verdict(240, 1)) == "differs");
+  CHECK(std::string(paper_verdict(2.9, 1)) == "agrees");
+  CHECK(std::string(paper_verdict(3.0, 1)) == "agrees");
+  CHECK(std::string(paper_verdict(std::numeric_limits<double>::quiet_NaN(), 7)) == "undetermined");
+  CHECK(std::string(paper_verdict(std::numeric_limits<double>::infinity(), 7)) == "differs");
+}
+
+TEST_CASE("Welch-Satterthwaite degrees of freedom of MD against DSMC") {
+  // Equal spreads and replicas: 2 (n - 1).
+  const Estimate a = estimate({1.0, 1.2, 1.1, 0.9}, false);
+  CHECK(welch_dof(a, a) == Approx(6.0));
+  CHECK(a.dof() == 3.0);
+  CHECK(a.standard_error() == Approx(a.spread));
+  // One spread far larger: its own n - 1.
+  const Estimate b = estimate({1.0, 1.0000001, 0.9999999, 1.0, 1.0, 1.0, 1.0, 1.0}, false);
+  const Estimate c = estimate({1.0, 2.0}, false);
+  CHECK(welch_dof(c, b) == Approx(1.0).epsilon(1e-6));
+  // An estimate of ln counts its spread in ln.
+  const Estimate l = estimate({1, 10, 100, 1000}, true);
+  CHECK(l.standard_error() == Approx(std::log(l.spread)));
+  CHECK(welch_dof(l, l) == Approx(6.0));
+  // One replica: no spread, no degrees of freedom.
+  CHECK(welch_dof(estimate({1.0}, false), a) == 0.0);
+}

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <vector>
 
 #include "fixtures.hpp"
@@ -314,4 +315,46 @@ TEST_CASE("hdf5 snapshot: a snapshot changed in place by the HDF5 library (as h5
     H5Fclose(file);
   }
   CHECK_THROWS_AS(read_snapshot(f), InputError);
+}
+
+TEST_CASE("hdf5 and binary snapshots: NaN values, positions outside the box and repeated ids behind an intact frame "
+          "are refused with one line naming the field") {
+  const std::string f = test::scratch_file("contents.h5").string();
+  const auto refused = [&](const Snapshot& s, const std::string& field, bool binary = false) {
+    if (binary)
+      write_snapshot(f, s);
+    else
+      write_snapshot_hdf5(f, s);
+    try {
+      (void)read_snapshot(f);
+      FAIL("a snapshot with a bad " << field << " was read");
+    } catch (const InputError& e) {
+      check_one_line(e, f);
+      CHECK_THAT(std::string(e.what()), Catch::Matchers::Contains(field));
+    }
+  };
+  write_snapshot_hdf5(f, sample(true));
+  CHECK_NOTHROW(read_snapshot(f));
+  Snapshot s = sample(true);
+  s.v[4] = std::numeric_limits<double>::quiet_NaN();
+  refused(s, "velocity of row 1 (component 1) is nan");
+  s = sample(true);
+  s.w[11] = std::numeric_limits<double>::infinity();
+  refused(s, "angular_velocity of row 3 (component 2) is inf");
+  s = sample(true);
+  s.r[6] = 9.0;  // the box is [0, 9)
+  refused(s, "position of row 2 (component 0) is 9, outside the box [0, 9)");
+  s = sample(true);
+  s.r[0] = -1e-3;
+  refused(s, "position of row 0 (component 0)");
+  s = sample(true);
+  s.id = {3, 1, 3, 2};
+  refused(s, "id 3 is given to more than one row");
+  s = sample(true);
+  s.tau = std::numeric_limits<double>::quiet_NaN();
+  refused(s, "tau = nan is not a finite number");
+  // The binary format of earlier versions (checksummed too): a NaN spin is refused the same way.
+  s = sample(false);
+  s.w[0] = std::numeric_limits<double>::quiet_NaN();
+  refused(s, "angular_velocity of row 0 (component 0) is nan", true);
 }

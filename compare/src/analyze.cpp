@@ -325,6 +325,26 @@ double structure_factor(std::span<const double> r, double L, std::array<int, 3> 
   return std::norm(rho) / static_cast<double>(N);
 }
 
+SnapshotPackingFraction packing_fraction_of(const sim::Snapshot& s) {
+  if (!s.r.empty()) return {s.phi, "the snapshot's (it holds positions)"};
+  const auto f = provenance_fields(s.provenance);
+  const auto command = f.find("command");
+  if (command != f.end() && command->second == "dsmc")
+    return {std::nullopt, "not applicable: DSMC has no positions (a homogeneous gas)"};
+  const auto phi = f.find("phi");
+  if (phi != f.end()) {
+    try {
+      std::size_t used = 0;
+      const double x = std::stod(phi->second, &used);
+      if (used == phi->second.size() && std::isfinite(x) && x > 0)
+        return {x, "recorded in the snapshot's provenance (the snapshot holds no positions)"};
+    } catch (const std::exception&) {
+      // not a number: not recorded
+    }
+  }
+  return {std::nullopt, "not recorded: the snapshot holds no positions and its provenance no packing fraction"};
+}
+
 void validate(const AnalyzeOptions& o) {
   if (!(o.grid >= min_analyze_grid && o.grid <= max_analyze_grid))
     throw InvalidParameter("grid", fmt::format("an integer in [{}, {}]", min_analyze_grid, max_analyze_grid), o.grid);

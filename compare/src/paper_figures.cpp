@@ -158,47 +158,45 @@ std::vector<double> values(const std::vector<std::vector<sim::Row>>& runs, std::
   return x;
 }
 
-// The spatial and spin diagnostics of the final event-driven snapshots (one per replica).
-struct FinalDiagnostics {
-  std::vector<SnapshotAnalysis> md;
-  Spread flow, fast_share, S_kmin, local_T;
-  int homogeneous = 0;
-  std::vector<std::string> inhomogeneous_by;
-  BoxShearStability box;
-};
-
 FinalDiagnostics diagnose(const SceneRun& r) {
-  FinalDiagnostics d;
-  std::vector<double> flow, share, S, lt;
-  for (const auto& snaps : r.md_snapshots) {
-    if (snaps.empty()) continue;
-    const auto a = analyze_snapshot(sim::read_snapshot(snaps.back()), AnalyzeOptions{}, snaps.back());
-    if (a.spatial) {
-      flow.push_back(a.spatial->flow_energy_fraction);
-      S.push_back(a.spatial->S_kmin);
-      lt.push_back(a.spatial->local_temperature_ratio);
-      if (a.spatial->homogeneous) ++d.homogeneous;
-      for (const auto& w : a.spatial->inhomogeneous_by)
-        if (std::find(d.inhomogeneous_by.begin(), d.inhomogeneous_by.end(), w) == d.inhomogeneous_by.end())
-          d.inhomogeneous_by.push_back(w);
-    }
-    share.push_back(a.spin ? a.spin->fast_spinner_share : 0.0);
-    d.md.push_back(a);
-  }
-  d.flow = spread(flow);
-  d.fast_share = spread(share);
-  d.S_kmin = spread(S);
-  d.local_T = spread(lt);
+  std::vector<std::string> last;
+  for (const auto& snaps : r.md_snapshots)
+    if (!snaps.empty()) last.push_back(snaps.back());
+  FinalDiagnostics d = diagnose_snapshots(last);
   d.box = box_shear_stability(r.scene.material, paper_md_N, r.scene.phi);
   return d;
 }
 
-// Theory against MD (and DSMC) of one quantity at the end of a scene.
+// Theory against MD (and DSMC) of one quantity at the end of a scene, each judged by the verdict rule with the
+// degrees of freedom of its spread.
 struct QuantityCheck {
   std::string name;        ///< "T" or "R"
   Estimate md, ds;         ///< MD/theory and DSMC/theory; log: tail-dominated
   double z_md = 0, z_ds = 0, z_md_ds = 0;
-  bool differs() const { return z_md > paper_agree_sigma; }
+  double dof_md_ds = 0;    ///< Welch-Satterthwaite
+  std::string verdict() const { return paper_verdict(z_md, md.dof()); }
+  std::string verdict_dsmc() const { return paper_verdict(z_ds, ds.dof()); }
+  std::string verdict_md_dsmc() const { return paper_verdict(z_md_ds, dof_md_ds); }
+};
+
+// How bad a verdict is: agrees < undetermined < differs.
+int severity(const std::string& v) { return v == verdict_differs ? 2 : v == verdict_undetermined ? 1 : 0; }
+
+// The worst of several verdicts with their sigma (ties: the larger sigma).
+struct Worst {
+  std::string verdict = verdict_agrees;
+  double sigma = 0, dof = nan;
+  std::string what;
+  bool seen = false;
+  void add(const std::string& v, double z, double df, const std::string& w) {
+    const int a = severity(v), b = severity(verdict);
+    if (seen && (a < b || (a == b && !(z > sigma)))) return;
+    verdict = v;
+    sigma = z;
+    dof = df;
+    what = w;
+    seen = true;
+  }
 };
 
 QuantityCheck check_quantity(const SceneRun& r, int what, bool median) {
@@ -210,6 +208,7 @@ QuantityCheck check_quantity(const SceneRun& r, int what, bool median) {
   q.z_md = q.md.sigmas_from(1.0);
   q.z_ds = q.ds.sigmas_from(1.0);
   q.z_md_ds = q.md.sigmas_from(q.ds);
+  q.dof_md_ds = welch_dof(q.md, q.ds);
   return q;
 }
 
@@ -222,15 +221,25 @@ void explain(FigureResult& f, const std::vector<QuantityCheck>& qs, const FinalD
   };
   const int M = static_cast<int>(d.md.size());
   for (const auto& q : qs) {
-    if (!q.differs()) continue;
+    const std::string v = q.verdict();
+    if (v == verdict_agrees) continue;
     const std::string label = scene.empty() ? q.name : fmt::format("{} ({})", q.name, scene);
     bool explained = false;
-    if (q.z_ds > paper_agree_sigma && (q.ds.value - 1.0) * (q.md.value - 1.0) > 0) {
-      add("closure", fmt::format("closure: {} DSMC/theory = {} ({:.1f} σ), the same way as MD ({}, {:.1f} σ)", label,
-                                 q.ds.text(), q.z_ds, q.md.text(), q.z_md));
+    if (v == verdict_undetermined) {
+      add("too few replicas",
+          fmt::format("too few replicas: {} MD/theory = {} is {:.1f} σ from 1, above 3 σ but within Student's t "
+                      "critical value {:.3g} σ for {} replicas (MD/DSMC {:.1f} σ; {} of {} replicas homogeneous, "
+                      "flow energy fraction {})",
+                      label, q.md.text(), q.z_md, paper_differs_critical(q.md.dof()), q.md.n, q.z_md_ds,
+                      d.homogeneous, M, g4(d.flow.median)));
       explained = true;
     }
-    if (q.z_md_ds > paper_agree_sigma && d.homogeneous < M) {
+    if (q.verdict_dsmc() == verdict_differs && (q.ds.value - 1.0) * (q.md.value - 1.0) > 0) {
+      add("closure", fmt::format("closure: {} DSMC/theory = {} ({:.1f} σ, {} replicas), the same way as MD ({}, {:.1f} σ)",
+                                 label, q.ds.text(), q.z_ds, q.ds.n, q.md.text(), q.z_md));
+      explained = true;
+    }
+    if (q.verdict_md_dsmc() == verdict_differs && d.homogeneous < M) {
       add("space", fmt::format("space: {} MD/DSMC differ by {:.1f} σ; {} of {} replicas inhomogeneous ({}; flow "
                                "energy fraction {})",
                                label, q.z_md_ds, M - d.homogeneous, M,
@@ -243,7 +252,7 @@ void explain(FigureResult& f, const std::vector<QuantityCheck>& qs, const FinalD
       explained = true;
     }
     if (!explained)
-      add("unexplained", fmt::format("{}: no diagnostic accounts for it (DSMC {:.1f} σ from theory, MD/DSMC {:.1f} σ, "
+      add("unexplained", fmt::format("{}: no measured diagnostic accounts for it (DSMC {:.1f} σ from theory, MD/DSMC {:.1f} σ, "
                                      "{} of {} replicas homogeneous, fast spinners {} of E_rot)",
                                      label, q.z_ds, q.z_md_ds, d.homogeneous, M, g4(d.fast_share.median)));
   }
@@ -255,12 +264,14 @@ std::vector<std::string> spatial_row(const std::string& label, const FinalDiagno
   return {label, fmt::format("{:.3g}", d.box.L), opt(d.box.L_over_Lc_start), opt(d.box.L_over_Lc_hcs),
           fmt::format("{} (spread {})", g4(d.flow.median), fmt::format("{:.2g}", d.flow.median_se)),
           fmt::format("{} of {}", d.homogeneous, d.md.size()), g4(d.S_kmin.median), g4(d.local_T.median),
-          g4(d.fast_share.median)};
+          fmt::format("{} (spread {})", g4(d.fast_share.median), fmt::format("{:.2g}", d.fast_share.median_se)),
+          fmt::format("{} of {}", d.lognormal_consistent, d.spin_replicas)};
 }
 
 const std::vector<std::string> spatial_header{"scene", "box L (diameters)", "L/L_c start", "L/L_c HCS",
                                               "flow energy fraction (median)", "homogeneous replicas", "S(k_min)",
-                                              "T_local/T", "fast-spinner share of E_rot"};
+                                              "T_local/T", "fast-spinner share of E_rot (median)",
+                                              "log-normal consistent (KS, 5 %)"};
 
 Json spatial_details(const FinalDiagnostics& d) {
   Json h = Json::array();
@@ -269,20 +280,50 @@ Json spatial_details(const FinalDiagnostics& d) {
   return Json{{"box_L", d.box.L},
               {"L_over_Lc_start", d.box.L_over_Lc_start ? Json(*d.box.L_over_Lc_start) : Json(nullptr)},
               {"L_over_Lc_hcs", d.box.L_over_Lc_hcs ? Json(*d.box.L_over_Lc_hcs) : Json(nullptr)},
+              {"replicas", d.md.size()},
               {"flow_energy_fraction_median", number(d.flow.median)},
+              {"flow_energy_fraction_spread", number(d.flow.median_se)},
               {"homogeneous_replicas", d.homogeneous},
               {"homogeneous", h},
               {"inhomogeneous_by", d.inhomogeneous_by},
               {"S_kmin_median", number(d.S_kmin.median)},
               {"local_temperature_ratio_median", number(d.local_T.median)},
-              {"fast_spinner_share_median", number(d.fast_share.median)}};
+              {"fast_spinner_share_median", number(d.fast_share.median)},
+              {"fast_spinner_share_spread", number(d.fast_share.median_se)},
+              {"lognormal_consistent_replicas", d.lognormal_consistent},
+              {"spin_replicas", d.spin_replicas}};
 }
 
 Json check_details(const QuantityCheck& q) {
   return Json{{"quantity", q.name + "/theory"}, {"statistic", q.md.statistic()},
               {"md", number(q.md.value)}, {"md_spread", number(q.md.spread)}, {"md_text", q.md.text()},
               {"dsmc", number(q.ds.value)}, {"dsmc_spread", number(q.ds.spread)}, {"dsmc_text", q.ds.text()},
-              {"sigma_md", number(q.z_md)}, {"sigma_dsmc", number(q.z_ds)}, {"sigma_md_vs_dsmc", number(q.z_md_ds)}};
+              {"sigma_md", number(q.z_md)}, {"sigma_dsmc", number(q.z_ds)}, {"sigma_md_vs_dsmc", number(q.z_md_ds)},
+              {"dof_md", q.md.dof()}, {"dof_dsmc", q.ds.dof()}, {"dof_md_vs_dsmc", number(q.dof_md_ds)},
+              {"verdict_md", q.verdict()}, {"verdict_dsmc", q.verdict_dsmc()},
+              {"verdict_md_vs_dsmc", q.verdict_md_dsmc()}};
+}
+
+// The figure's verdict, sigma and MD-vs-DSMC verdict from its checks (the worst of each); `what` names each check.
+// Returns the name of the check that sets the verdict.
+std::string judge(FigureResult& f, const std::vector<QuantityCheck>& qs, const std::vector<std::string>& what) {
+  Worst th, md_ds;
+  for (std::size_t i = 0; i < qs.size(); ++i) {
+    const QuantityCheck& q = qs[i];
+    th.add(q.verdict(), q.z_md, q.md.dof(), what[i]);
+    md_ds.add(q.verdict_md_dsmc(), q.z_md_ds, q.dof_md_ds, what[i]);
+    if (th.what == what[i] && th.sigma == q.z_md) f.value = q.md.value;
+  }
+  f.verdict = th.verdict;
+  f.sigma = th.sigma;
+  f.dof = th.dof;
+  f.critical = paper_differs_critical(th.dof);
+  f.md_vs_dsmc = md_ds.verdict;
+  f.md_vs_dsmc_sigma = md_ds.sigma;
+  f.md_vs_dsmc_dof = md_ds.dof;
+  f.md_vs_dsmc_critical = paper_differs_critical(md_ds.dof);
+  f.md_vs_dsmc_quantity = md_ds.what;
+  return th.what;
 }
 
 // Local slope d ln y / d ln tau by centred differences on the grid (NaN at the ends and where y <= 0).
@@ -320,13 +361,13 @@ Plot scene_plot(const SceneRun& r, bool median_R, const std::string& title, cons
              mR = local_slope(r.tau, Rm);
   PlotData d{{"tau", "T_th", "R_th", "T_md", "T_md_se", "R_md", "R_md_se", "T_ds", "R_ds", "T_md_ratio",
               "R_md_ratio", "T_ds_ratio", "R_ds_ratio", "RT_th", "RT_md", "RT_ds", "slope_T_th", "slope_R_th",
-              "slope_T_md", "slope_R_md"},
+              "slope_T_md", "slope_R_md", "T_md_ratio_se", "R_md_ratio_se"},
              {}};
   for (std::size_t i = 0; i < n; ++i) {
     if (!(r.tau[i] > 0)) continue;
     d.rows.push_back({r.tau[i], r.T_th[i], r.R_th[i], Tm[i], Tms[i], Rm[i], Rms[i], Td[i], Rd[i], Tm[i] / r.T_th[i],
                       Rm[i] / r.R_th[i], Td[i] / r.T_th[i], Rd[i] / r.R_th[i], r.R_th[i] / r.T_th[i], Rm[i] / Tm[i],
-                      Rd[i] / Td[i], sT[i], sR[i], mT[i], mR[i]});
+                      Rd[i] / Td[i], sT[i], sR[i], mT[i], mR[i], Tms[i] / r.T_th[i], Rms[i] / r.R_th[i]});
   }
   Plot p;
   p.title = title;
@@ -349,7 +390,7 @@ Plot scene_plot(const SceneRun& r, bool median_R, const std::string& title, cons
   Panel q{"simulation / theory", "tau", "ratio to Eq. (18)", AxisScale::log, ratio_axis};
   q.key = "top left";
   q.y_line = 1;
-  q.curves = {{0, 1, 10, 0, CurveStyle::points, "T MD", 1}, {0, 1, 11, 0, CurveStyle::points, Rs, 2},
+  q.curves = {{0, 1, 10, 21, CurveStyle::error_bars, "T MD", 1}, {0, 1, 11, 22, CurveStyle::error_bars, Rs, 2},
               {0, 1, 12, 0, CurveStyle::points, "T DSMC", 3}, {0, 1, 13, 0, CurveStyle::points, "R DSMC", 4}};
   Panel k{"R/T", "tau", "R/T", AxisScale::log, ratio_axis};
   k.key = "top left";
@@ -408,14 +449,14 @@ FigureResult simulated_figure(int k, const FigureContext& ctx, const std::string
   f.compared = "Eq. (18) against event-driven MD (and DSMC)";
   f.quantity = fmt::format("T/T_theory and R/T_theory at tau = {:g}", r.scene.tau_max);
   f.statistic = median_R ? "T: " + qs[0].md.statistic() + "; R: " + qs[1].md.statistic() : qs[0].md.statistic();
-  const QuantityCheck& worst = qs[0].z_md >= qs[1].z_md ? qs[0] : qs[1];
-  f.value = worst.md.value;
   f.reference = 1.0;
-  f.sigma = worst.z_md;
-  f.verdict = qs[0].differs() || qs[1].differs() ? verdict_differs : verdict_agrees;
+  judge(f, qs, {"T/theory", "R/theory"});
   explain(f, qs, d, "");
   f.paper_says = paper;
-  f.as_in_paper = (f.verdict == verdict_agrees) == paper_agrees;
+  if (f.verdict == verdict_undetermined)
+    f.as_in_paper.reset();
+  else
+    f.as_in_paper = (f.verdict == verdict_agrees) == paper_agrees;
   const Provenance meta = scene_provenance(r.scene);
   f.images = draw(scene_plot(r, median_R, fmt::format("Fig. {}: {}", k, title), meta), ctx,
                   fmt::format("fig{:02d}.png", k));
@@ -958,16 +999,14 @@ FigureResult figure10(const FigureContext& ctx) {
   f.figure = 10;
   f.title = "the beta_min family: eps = 0.3, mu = 0.2, beta0 = 0.5";
   f.compared = "Eq. (18) with the floor beta_min against event-driven MD (and DSMC)";
-  f.verdict = verdict_agrees;
   f.statistic = "worst over the family";
-  f.sigma = 0;
   f.reference = 1;
   Plot p;
-  p.title = "Fig. 10: R and T for several beta_min (lines: Eq. 18 with the floor; points: MD)";
+  p.title = "Fig. 10: R and T for several beta_min (lines: Eq. 18 with the floor; bars: MD; points: DSMC)";
   p.provenance = scene_provenance(family.front()).set("figure", 10).set("beta_min", "see the key");
   p.columns = 2;
   Panel pR{"R", "tau", "R", AxisScale::log, AxisScale::log}, pT{"T", "tau", "T", AxisScale::log, AxisScale::log};
-  Panel pq{"R MD / R theory", "tau", "ratio", AxisScale::log, AxisScale::automatic};
+  Panel pq{"R / R theory (bars: MD; open points: DSMC)", "tau", "ratio", AxisScale::log, AxisScale::automatic};
   Panel ps{"local slope d ln R / d ln tau (Haff: -2)", "tau", "slope", AxisScale::log, AxisScale::linear};
   pR.key = pT.key = "bottom left";
   pq.key = "top left";
@@ -977,6 +1016,8 @@ FigureResult figure10(const FigureContext& ctx) {
   std::vector<std::vector<std::string>> spatial_rows, end_rows;
   Json checks = Json::array(), spatial = Json::array();
   std::vector<double> R_end;
+  std::vector<QuantityCheck> all;
+  std::vector<std::string> what;
   for (std::size_t j = 0; j < runs.size(); ++j) {
     const SceneRun& r = runs[j];
     const FinalDiagnostics d = diagnose(r);
@@ -984,33 +1025,37 @@ FigureResult figure10(const FigureContext& ctx) {
     const std::vector<QuantityCheck> qs{check_quantity(r, 0, false), check_quantity(r, 1, median_R)};
     explain(f, qs, d, fmt::format("beta_min = {}", r.scene.material.beta_min));
     for (const auto& q : qs) {
-      if (q.differs()) f.verdict = verdict_differs;
-      if (q.z_md > f.sigma) {
-        f.sigma = q.z_md;
-        f.value = q.md.value;
-        f.quantity = fmt::format("{}/theory at tau = {:g}, beta_min = {}", q.name, r.scene.tau_max, r.scene.material.beta_min);
-      }
+      all.push_back(q);
+      what.push_back(fmt::format("{}/theory, beta_min = {}", q.name, r.scene.material.beta_min));
       Json c = check_details(q);
       c["beta_min"] = r.scene.material.beta_min;
       checks.push_back(c);
     }
-    std::vector<double> Rm, Rms, Tm, Tms;
+    std::vector<double> Rm, Rms, Tm, Tms, Rd, Rds, Td, Tds;
     central(r.md, r.tau.size(), 1, median_R, Rm, Rms);
     central(r.md, r.tau.size(), 0, false, Tm, Tms);
+    central(r.ds, r.tau.size(), 1, median_R, Rd, Rds);
+    central(r.ds, r.tau.size(), 0, false, Td, Tds);
     R_end.push_back(Rm.back());
     const auto sR = local_slope(r.tau, r.R_th), mR = local_slope(r.tau, Rm);
-    PlotData dd{{"tau", "R_th", "R_md", "R_md_se", "T_th", "T_md", "T_md_se", "ratio", "slope_th", "slope_md"}, {}};
+    PlotData dd{{"tau", "R_th", "R_md", "R_md_se", "T_th", "T_md", "T_md_se", "ratio", "slope_th", "slope_md",
+                 "R_ds", "T_ds", "ratio_ds", "ratio_se"},
+                {}};
     for (std::size_t i = 0; i < r.tau.size(); ++i)
       if (r.tau[i] > 0)
-        dd.rows.push_back({r.tau[i], r.R_th[i], Rm[i], Rms[i], r.T_th[i], Tm[i], Tms[i], Rm[i] / r.R_th[i], sR[i], mR[i]});
+        dd.rows.push_back({r.tau[i], r.R_th[i], Rm[i], Rms[i], r.T_th[i], Tm[i], Tms[i], Rm[i] / r.R_th[i], sR[i],
+                           mR[i], Rd[i], Td[i], Rd[i] / r.R_th[i], Rms[i] / r.R_th[i]});
     p.data.push_back(dd);
     const int c = static_cast<int>(j) + 1;
     const std::string lab = fmt::format("beta_min = {}", r.scene.material.beta_min);
     pR.curves.push_back({j, 1, 2, 0, CurveStyle::lines, lab, c});
     pR.curves.push_back({j, 1, 3, 4, CurveStyle::error_bars, "", c});
+    pR.curves.push_back({j, 1, 11, 0, CurveStyle::points, "", c});
     pT.curves.push_back({j, 1, 5, 0, CurveStyle::lines, lab, c});
     pT.curves.push_back({j, 1, 6, 7, CurveStyle::error_bars, "", c});
-    pq.curves.push_back({j, 1, 8, 0, CurveStyle::points, lab, c});
+    pT.curves.push_back({j, 1, 12, 0, CurveStyle::points, "", c});
+    pq.curves.push_back({j, 1, 8, 14, CurveStyle::error_bars, lab, c});
+    pq.curves.push_back({j, 1, 13, 0, CurveStyle::points, "", c});
     ps.curves.push_back({j, 1, 9, 0, CurveStyle::lines, lab + " theory", c});
     ps.curves.push_back({j, 1, 10, 0, CurveStyle::points, "", c});
     spatial_rows.push_back(spatial_row(r.scene.label, d));
@@ -1019,10 +1064,13 @@ FigureResult figure10(const FigureContext& ctx) {
     spatial.push_back(sp);
     end_rows.push_back({fmt::format("{}", r.scene.material.beta_min), fmt::format("{:g}", r.scene.tc),
                         std::to_string(r.md.size()), std::to_string(r.collapsed), std::to_string(r.tc_elastic),
-                        g4(r.R_th.back()), qs[1].md.text(), qs[0].md.text(), fmt::format("{:.1f}", r.seconds)});
+                        g4(r.R_th.back()), qs[1].md.text(), qs[1].ds.text(), qs[0].md.text(), qs[0].ds.text(),
+                        fmt::format("{:.1f}", r.seconds)});
   }
-  if (f.verdict == verdict_agrees) f.quantity = fmt::format("T/T_theory and R/T_theory at tau = {:g}", family.front().tau_max);
-  if (f.quantity.empty()) f.quantity = "T/T_theory and R/T_theory";
+  const std::string worst = judge(f, all, what);
+  f.quantity = f.verdict == verdict_agrees
+                   ? fmt::format("T/T_theory and R/T_theory at tau = {:g}", family.front().tau_max)
+                   : fmt::format("{} at tau = {:g} (the worst of the family)", worst, family.front().tau_max);
   // The paper: the plateau of R lasts longer the closer beta_min is to -1, i.e. late R falls with beta_min.
   bool ordered = true;
   for (std::size_t j = 1; j < R_end.size(); ++j) ordered = ordered && R_end[j] <= R_end[j - 1];
@@ -1037,7 +1085,7 @@ FigureResult figure10(const FigureContext& ctx) {
                                        "spinners hold more than {} of E_rot), as the verdict.",
                                        family.front().tau_max, paper_median_share),
                            {"beta_min", "t_c", "replicas", "collapsed", "t_c-elastic collisions", "R theory",
-                            "R MD/theory", "T MD/theory", "seconds"},
+                            "R MD/theory", "R DSMC/theory", "T MD/theory", "T DSMC/theory", "seconds"},
                            end_rows));
   f.tables.push_back(table("Spatial diagnostics of the final MD snapshots (roughcool analyze, grid 4).", spatial_header,
                            spatial_rows));
@@ -1049,6 +1097,34 @@ FigureResult figure10(const FigureContext& ctx) {
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------------
+
+FinalDiagnostics diagnose_snapshots(const std::vector<std::string>& files) {
+  FinalDiagnostics d;
+  std::vector<double> flow, share, S, lt;
+  for (const auto& file : files) {
+    const auto a = analyze_snapshot(sim::read_snapshot(file), AnalyzeOptions{}, file);
+    if (a.spatial) {
+      flow.push_back(a.spatial->flow_energy_fraction);
+      S.push_back(a.spatial->S_kmin);
+      lt.push_back(a.spatial->local_temperature_ratio);
+      if (a.spatial->homogeneous) ++d.homogeneous;
+      for (const auto& w : a.spatial->inhomogeneous_by)
+        if (std::find(d.inhomogeneous_by.begin(), d.inhomogeneous_by.end(), w) == d.inhomogeneous_by.end())
+          d.inhomogeneous_by.push_back(w);
+    }
+    share.push_back(a.spin ? a.spin->fast_spinner_share : 0.0);
+    if (a.spin) {
+      ++d.spin_replicas;
+      if (a.spin->lognormal_consistent()) ++d.lognormal_consistent;
+    }
+    d.md.push_back(a);
+  }
+  d.flow = spread(flow);
+  d.fast_share = spread(share);
+  d.S_kmin = spread(S);
+  d.local_T = spread(lt);
+  return d;
+}
 
 Spread spread(std::vector<double> x) {
   Spread s;
@@ -1121,6 +1197,15 @@ std::string Estimate::statistic() const {
 
 double Estimate::sigmas_from(double ref) const {
   return log ? sigmas(std::log(value), std::log(ref), std::log(spread)) : sigmas(value, ref, spread);
+}
+
+double Estimate::standard_error() const { return log ? std::log(spread) : spread; }
+
+double welch_dof(const Estimate& a, const Estimate& b) {
+  const double va = std::pow(a.standard_error(), 2), vb = std::pow(b.standard_error(), 2);
+  if (!(a.dof() > 0) || !(b.dof() > 0) || !std::isfinite(va) || !std::isfinite(vb)) return 0;
+  if (va + vb == 0) return a.dof() + b.dof();
+  return (va + vb) * (va + vb) / (va * va / a.dof() + vb * vb / b.dof());
 }
 
 double Estimate::sigmas_from(const Estimate& o) const {

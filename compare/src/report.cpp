@@ -1,5 +1,7 @@
 #include "roughcool/compare/report.hpp"
 
+#include "roughcool/compare/paper_figures.hpp"
+
 #include <fmt/format.h>
 
 #include <chrono>
@@ -142,6 +144,9 @@ void Report::diagnose() {
       for (int d = 0; d < 3; ++d) wd.push_back(s.w_phys(i, d));
   }
   if (wd.size() >= 6) dsmc_spin_ = vector_diagnostics(wd);
+  const detail::FinalDiagnostics d = detail::diagnose_snapshots(final_snapshots_);
+  snap_ = SnapshotSummary{static_cast<int>(d.md.size()), d.homogeneous, d.spin_replicas, d.lognormal_consistent,
+                          d.flow.median, d.flow.median_se, d.fast_share.median, d.fast_share.median_se};
 }
 
 namespace {
@@ -320,6 +325,16 @@ void Report::write() const {
                       dsmc_ratio(r.T_dsmc, r.T_theory), r.R_sim, error_bar(r.R_se), r.R_theory,
                       fmt_ratio(r.R_sim, r.R_theory), dsmc_ratio(r.R_dsmc, r.R_theory));
   if (c_.replicas == 1) md += "\nOne replica: no error bar (± needs two or more replicas).\n";
+  {
+    const auto g = [](double x) { return std::isfinite(x) ? fmt::format("{:.3g}", x) : std::string("-"); };
+    md += fmt::format(
+        "\n## The final snapshots (roughcool analyze, grid 4)\n\nEvery replica's final event-driven snapshot "
+        "analysed: median over the {} replicas (spread of the median).\n\n| quantity | value |\n|---|---|\n"
+        "| flow_energy_fraction | {} ({}) |\n| homogeneous | {} of {} |\n| fast_spinner_share | {} ({}) |\n"
+        "| log-normal KS verdict: consistent in | {} of {} |\n",
+        snap_.replicas, g(snap_.flow_median), g(snap_.flow_spread), snap_.homogeneous, snap_.replicas,
+        g(snap_.fast_share_median), g(snap_.fast_share_spread), snap_.lognormal_consistent, snap_.spin_replicas);
+  }
   md += fmt::format("\n## Gaussian breakdown at tau = {} (final snapshots, {} particles pooled)\n\n", c_.tau_max, spin_.n);
   if (!std::isfinite(spin_.kurtosis_component))
     md += "Every angular velocity is exactly 0 (mu = 0 with R(0) = 0 makes no spin), so the spin statistics are "

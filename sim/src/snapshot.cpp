@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 
 #include <boost/crc.hpp>
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -85,6 +89,42 @@ void write_snapshot(const std::string& path, const Snapshot& s) {
   write_file_atomically(path, b);
 }
 
+namespace detail {
+
+// An intact frame (sizes, checksum) can still hold values no run writes: a mean over a NaN is NaN, a position
+// outside the box falls in no cell, a particle number given twice breaks the census of top spinners. One line
+// naming the field (as the HDF5 layout names it) and the row.
+void check_snapshot_contents(const Snapshot& s, const std::string& path) {
+  const auto bad = [&](const std::string& what) { return InputError(fmt::format("snapshot '{}': {}", path, what)); };
+  const std::pair<const char*, double> scalars[] = {
+      {"tau", s.tau}, {"scale", s.scale}, {"T_tr", s.T_tr}, {"T_rot", s.T_rot}, {"q", s.q}};
+  for (const auto& [name, x] : scalars)
+    if (!std::isfinite(x)) throw bad(fmt::format("{} = {} is not a finite number", name, x));
+  if (!(s.scale > 0)) throw bad(fmt::format("scale = {} is not positive", s.scale));
+  const auto finite = [&](const std::vector<double>& a, const char* name) {
+    for (std::size_t k = 0; k < a.size(); ++k)
+      if (!std::isfinite(a[k]))
+        throw bad(fmt::format("{} of row {} (component {}) is {}, not a finite number", name, k / 3, k % 3, a[k]));
+  };
+  finite(s.v, "velocity");
+  finite(s.w, "angular_velocity");
+  finite(s.r, "position");
+  if (!s.r.empty() && !(std::isfinite(s.phi) && s.phi > 0))
+    throw bad(fmt::format("phi = {} is not a positive finite number", s.phi));
+  for (std::size_t k = 0; k < s.r.size(); ++k)
+    if (!(s.r[k] >= 0.0 && s.r[k] < s.box_length))
+      throw bad(fmt::format("position of row {} (component {}) is {}, outside the box [0, {})", k / 3, k % 3, s.r[k],
+                            s.box_length));
+  if (!s.id.empty()) {
+    std::vector<std::uint64_t> ids = s.id;
+    std::sort(ids.begin(), ids.end());
+    const auto twice = std::adjacent_find(ids.begin(), ids.end());
+    if (twice != ids.end()) throw bad(fmt::format("id {} is given to more than one row", *twice));
+  }
+}
+
+}  // namespace detail
+
 Snapshot read_snapshot(const std::string& path) {
   std::string b = detail::read_file(path, "snapshot");
   if (detail::is_hdf5_snapshot(b)) return detail::read_snapshot_hdf5_image(path, b);  // what runs write now
@@ -115,6 +155,7 @@ Snapshot read_snapshot(const std::string& path) {
   s.w.resize(3 * s.N);
   std::memcpy(s.v.data(), b.data() + H, 24 * s.N);
   std::memcpy(s.w.data(), b.data() + H + 24 * s.N, 24 * s.N);
+  detail::check_snapshot_contents(s, path);
   return s;
 }
 

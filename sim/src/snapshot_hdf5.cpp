@@ -270,6 +270,7 @@ Snapshot parse_image(const std::string& path, const std::string& bytes) {
     s.phi = get_double(file, "phi");
     if (!(s.box_length > 0.0) || !std::isfinite(s.box_length)) throw bad("corrupt (box_length)");
   }
+  detail::check_snapshot_contents(s, path);
   return s;
 }
 

@@ -25,8 +25,9 @@ roughcool_cli_file_test(sim_paper_density_diameter ${CMAKE_CURRENT_BINARY_DIR}/c
 roughcool_cli_file_test(sim_paper_density_radius ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_radius/timeseries.csv
                         "^# phi_reading: the paper's rho = 0\\.101 read with a the radius \\(paper density 'radius', phi = rho\\)"
                         sim --N 400 --paper-density radius --tau-max 0.1 --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_radius)
-# The default --phi 0.101 says that it is the radius reading; a chosen one says it is chosen.
-roughcool_cli_test(sim_default_phi_reading 0 "\"phi_reading\":\"the paper's rho = 0\\.101 read with a the radius"
+# The default packing fraction is the diameter reading, as in report and paper (the reading the paper's figures
+# support, docs/compare.md), and says so; a chosen one says it is chosen.
+roughcool_cli_test(sim_default_phi_reading 0 "\"phi\":0\\.012625,\"phi_reading\":\"the paper's rho = 0\\.101 read with a the diameter"
                    sim --N 400 --tau-max 0.1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_default_reading)
 roughcool_cli_test(sim_chosen_phi_reading 0 "\"phi_reading\":\"chosen"
                    sim --N 400 --phi 0.05 --tau-max 0.1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_chosen_reading)
@@ -39,18 +40,18 @@ roughcool_cli_test(dsmc_phi_reading 0 "\"phi_reading\":\"the packing fraction do
                    dsmc --N 200 --tau-max 0.1 --json --force --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_reading)
 roughcool_cli_test(cool_phi_reading 0 "\"phi_reading\":\"the packing fraction does not enter: tau"
                    cool --json)
-# The shear-instability length in the metadata (docs/theory.md Sec. 5, docs/sim.md): the Fig. 2 scene at the default
-# phi = 0.101 and smooth eps = 0.9 spheres in the same box, as the docs print them.
+# The shear-instability length in the metadata (docs/theory.md Sec. 5, docs/sim.md): the Fig. 2 scene at
+# phi = 0.101 (--paper-density radius) and smooth eps = 0.9 spheres in the same box, as the docs print them.
 foreach(check "start 1\\.7458" "hcs 1\\.4143")
   string(REPLACE " " ";" parts "${check}")
   list(GET parts 0 which)
   list(GET parts 1 value)
   roughcool_cli_file_test(sim_L_over_Lc_${which} ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_${which}/timeseries.csv
-                          "^# L_over_Lc_${which}: ${value}" sim --N 3250 --tau-max 0.01 --force
+                          "^# L_over_Lc_${which}: ${value}" sim --paper-density radius --N 3250 --tau-max 0.01 --force
                           --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_${which})
 endforeach()
 roughcool_cli_file_test(sim_L_over_Lc_smooth ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth/timeseries.csv
-                        "^# L_over_Lc_start: 0\\.909" sim --N 3250 --mu 0 --tau-max 0.01 --force
+                        "^# L_over_Lc_start: 0\\.909" sim --paper-density radius --N 3250 --mu 0 --tau-max 0.01 --force
                         --out ${CMAKE_CURRENT_BINARY_DIR}/cli_sim_lc_smooth)
 # The smooth-sphere figures of docs/sim.md ("Tests"): T above Haff's law at eps = 0.9, 8 replicas to tau = 100.
 add_test(NAME cli_sim_docs_smooth_above_haff
@@ -67,9 +68,10 @@ roughcool_plot_test(sim @plot_sim/timeseries.csv sim --N 200 --tau-max 10 --out 
 roughcool_plot_test(sim_replicas @plot_sim_replicas/timeseries.csv
                     sim --N 200 --tau-max 10 --replicas 2 --threads 1 --out plot_sim_replicas --force)
 roughcool_cli_test(plot_sim_missing_directory_before_the_run 2 "--plot: cannot write" sim --N 200 --tau-max 1e4 --out plot_never --force --plot /nonexistent-dir/x.png)
-# docs/sim.md: the late state of the default scene is a flow, not a cluster (the commands as the page shows them).
+# docs/sim.md: the late state of the default material at phi = 0.101 is a flow, not a cluster (the commands as the page
+# shows them).
 add_test(NAME cli_sim_docs_late_flow_not_cluster
-  COMMAND bash -c "set -e; rm -rf def1e6; $<TARGET_FILE:roughcool> sim --tau-max 1e6 --snapshot-tau 1e4,1e6 --out def1e6 >/dev/null; $<TARGET_FILE:roughcool> analyze def1e6/snapshot_001_tau_1e+06.h5 | grep -E '^spatial[.](flow_energy_fraction|cell_density_variance|S_kmin|local_temperature_ratio) ' | tr '\\n' ' '"
+  COMMAND bash -c "set -e; rm -rf def1e6; $<TARGET_FILE:roughcool> sim --paper-density radius --tau-max 1e6 --snapshot-tau 1e4,1e6 --out def1e6 >/dev/null; $<TARGET_FILE:roughcool> analyze def1e6/snapshot_001_tau_1e+06.h5 | grep -E '^spatial[.](flow_energy_fraction|cell_density_variance|S_kmin|local_temperature_ratio) ' | tr '\\n' ' '"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sim_docs_late_flow_not_cluster PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
   "flow_energy_fraction = 0[.]479[0-9]* .*S_kmin = 1[.]87[0-9]* .*cell_density_variance = 0[.]92[0-9]* .*local_temperature_ratio = 0[.]51[0-9]*")
@@ -208,7 +210,7 @@ function(expect_one_line_failure pattern)
   endif()
 endfunction()
 expect_one_line_failure("^roughcool: error: inelastic collapse.*tau = 0.24128"
-                        ${EXE} sim --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0)
+                        ${EXE} sim --paper-density radius --eps 0.05 --mu 0.5 --beta0 0.5 --tau-max 1e4 --out ${WORK}/c0)
 # The collapsed run still writes its time series: every grid row before tau = 0.2413 (the last is 0.1995), none
 # after, and the metadata say why and where it stopped.
 file(STRINGS ${WORK}/c0/timeseries.csv rows REGEX "^[0-9]")
@@ -225,7 +227,7 @@ endif()
 # Replicas: N = 500, eps = 0.1, mu = 0 collapses in stream 0 at tau = 1.92 (the library test's case); with
 # tau_max = 5 the other two reach the end. Exit 1; every replica file is written; the means end where replica 0 did.
 expect_one_line_failure("1 of 3 replicas collapsed; replica 0: inelastic collapse"
-                        ${EXE} sim --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2)
+                        ${EXE} sim --paper-density radius --N 500 --eps 0.1 --mu 0 --tau-max 5 --replicas 3 --out ${WORK}/c2)
 file(STRINGS ${WORK}/c2/timeseries.csv means REGEX "^[0-9]")
 file(STRINGS ${WORK}/c2/replica_000/timeseries.csv r0 REGEX "^[0-9]")
 file(STRINGS ${WORK}/c2/replica_001/timeseries.csv r1 REGEX "^[0-9]")
@@ -237,7 +239,7 @@ list(LENGTH r1 n1)
 if(NOT nm EQUAL n0 OR NOT n0 LESS n1 OR nm LESS 10 OR which STREQUAL "" OR end1 STREQUAL "")
   message(FATAL_ERROR "collapsed replicas: means ${nm} rows, replica 0 ${n0}, replica 1 ${n1}; '${which}' '${end1}'")
 endif()
-run_ok(--eps 0.05 --mu 0.5 --beta0 0.5 --tc 1e-3 --tau-max 1e4 --out ${WORK}/c1)
+run_ok(--paper-density radius --eps 0.05 --mu 0.5 --beta0 0.5 --tc 1e-3 --tau-max 1e4 --out ${WORK}/c1)
 file(STRINGS ${WORK}/c1/timeseries.csv last REGEX "^10000,")
 file(STRINGS ${WORK}/c1/timeseries.csv tce REGEX "^# tc_elastic_collisions: [1-9]")
 if(last STREQUAL "" OR tce STREQUAL "")

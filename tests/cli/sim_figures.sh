@@ -6,7 +6,7 @@
 set -u
 exe=$1
 out=sim_figures_smooth09
-"$exe" sim --N 3250 --eps 0.9 --mu 0 --tau-max 100 --replicas 8 --threads 2 --seed 1 --out "$out" --force || exit 1
+"$exe" sim --paper-density radius --N 3250 --eps 0.9 --mu 0 --tau-max 100 --replicas 8 --threads 2 --seed 1 --out "$out" --force || exit 1
 haff=$("$exe" cool --eps 0.9 --mu 0 --tau 25.118864315095795,63.09573444801933,100 | grep -v '^#' | tail -n +2) || exit 1
 got=$(grep -v '^#' "$out/timeseries.csv" | awk -F, 'NR > 1 && ($1 == 25.118864315095795 || $1 == 63.09573444801933 || $1 == 100)' |
   paste -d, - <(printf '%s\n' "$haff") | awk -F, '{ printf "%.0f %.2f %.2f\n", $1, 100 * ($2 / $9 - 1), 100 * $3 / $9 }')

@@ -114,6 +114,15 @@ Analysis analyze_snapshots(const std::vector<sim::Snapshot>& snaps, const std::v
 /// `<name>_se` sibling (standard error over the snapshots); quantities that do not apply are strings saying why.
 nlohmann::ordered_json analysis_json(const Analysis& a);
 
+/// The packing fraction of a snapshot's run: with positions, the snapshot's own; without (the binary format of
+/// earlier versions), the `phi` its provenance records for an event-driven run; none for DSMC, whose homogeneous
+/// gas has no packing fraction, or where nothing records it. `note` says which, in words.
+struct SnapshotPackingFraction {
+  std::optional<double> phi;
+  std::string note;
+};
+SnapshotPackingFraction packing_fraction_of(const sim::Snapshot& s);
+
 /// |sum_i exp(-i k.r_i)|^2 / N for k = 2 pi/L (kx, ky, kz): the static structure factor at one wave vector.
 double structure_factor(std::span<const double> r, double L, std::array<int, 3> k);
 

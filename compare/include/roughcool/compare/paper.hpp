@@ -12,6 +12,7 @@
 #include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,12 @@
 
 namespace roughcool::compare {
 
-/// A comparison agrees when its deviation is at most this many standard deviations.
+/// A comparison agrees when its deviation is at most this many standard deviations (standard errors).
 inline constexpr double paper_agree_sigma = 3.0;
+/// It differs when its deviation is beyond the critical value of Student's t with the degrees of freedom of its
+/// spread at the two-sided level of paper_agree_sigma normal deviations (erfc(3 / sqrt 2) = 0.0027): 235.8 standard
+/// errors for 2 replicas, 19.2 for 3, 4.53 for 8, approaching 3 as the replicas grow (paper_differs_critical).
+/// Between the two it is undetermined: too few replicas to tell.
 /// R is judged by its median over replicas (and the spread of the median) when fast spinners hold more than
 /// this share of the rotational energy: then the mean follows one or two spheres of one replica.
 inline constexpr double paper_median_share = 0.1;
@@ -36,6 +41,16 @@ inline constexpr double paper_printed_tolerance = 5e-6;
 /// The verdicts a figure can have.
 inline constexpr const char* verdict_agrees = "agrees";
 inline constexpr const char* verdict_differs = "differs";
+inline constexpr const char* verdict_undetermined = "undetermined";
+
+/// The two-sided probability of a normal deviation beyond paper_agree_sigma: erfc(3 / sqrt 2) = 0.0027.
+double paper_differs_probability();
+/// The number of standard errors beyond which a deviation with `dof` degrees of freedom differs: the Student-t
+/// quantile at 1 - paper_differs_probability() / 2 (inf for dof <= 0; paper_agree_sigma for dof = inf).
+double paper_differs_critical(double dof);
+/// agrees (sigmas <= paper_agree_sigma), differs (sigmas > paper_differs_critical(dof)), undetermined between; a
+/// NaN deviation (no spread to judge it by) is undetermined.
+const char* paper_verdict(double sigmas, double dof);
 
 /// Replicas of every simulation at the most.
 inline constexpr int paper_max_replicas = 64;
@@ -45,7 +60,7 @@ bool paper_replicas_allowed(int replicas);
 std::string paper_replicas_range();
 
 struct PaperConfig {
-  bool quick = false;          ///< the short version (about 90 s on 2 cores): fewer replicas, shorter runs
+  bool quick = false;          ///< the short version (about 40 s of CPU): fewer replicas, shorter runs
   int replicas = 0;            ///< paper_replicas_range(): 0 is the mode's default (quick 2, full 8)
   std::uint64_t seed = 1;
   /// The reading of the paper's density the simulations run at (docs/compare.md): diameter, phi = 0.012625, or
@@ -62,18 +77,27 @@ struct FigureResult {
   int figure = 0;
   std::string title;            ///< what the figure shows
   std::string compared;         ///< the theory against what
-  std::string verdict;          ///< verdict_agrees or verdict_differs
+  std::string verdict;          ///< verdict_agrees, verdict_differs or verdict_undetermined
   std::string quantity;         ///< the quantity the verdict is on
   std::string statistic;        ///< "mean", "median", "max |difference|", ...
   double value = std::numeric_limits<double>::quiet_NaN();      ///< the measured quantity
   double reference = std::numeric_limits<double>::quiet_NaN();  ///< what it is compared with
   double sigma = std::numeric_limits<double>::quiet_NaN();      ///< |value - reference| / spread; NaN: no spread
   double tolerance = std::numeric_limits<double>::quiet_NaN();  ///< absolute tolerance where there is no spread
+  double dof = std::numeric_limits<double>::quiet_NaN();        ///< degrees of freedom of the spread behind sigma
+  double critical = std::numeric_limits<double>::quiet_NaN();   ///< paper_differs_critical(dof)
+  /// Simulated figures: event-driven MD against DSMC by the same rule (worst of T and R); empty elsewhere.
+  std::string md_vs_dsmc;
+  double md_vs_dsmc_sigma = std::numeric_limits<double>::quiet_NaN();
+  double md_vs_dsmc_dof = std::numeric_limits<double>::quiet_NaN();     ///< Welch-Satterthwaite
+  double md_vs_dsmc_critical = std::numeric_limits<double>::quiet_NaN();
+  std::string md_vs_dsmc_quantity;  ///< "T/theory", "R/theory (beta_min = -0.9)", ...
   std::vector<std::string> reasons;  ///< of a difference, each from a measured diagnostic: closure, space, tail
                                      ///< (or "the paper's label" where a printed number belongs to another symbol)
   std::string why;              ///< the reasons with their numbers
   std::string paper_says;       ///< what the paper reports for the figure
-  bool as_in_paper = true;      ///< the verdict is what the paper reports
+  /// The verdict is what the paper reports; none when the verdict is undetermined.
+  std::optional<bool> as_in_paper = true;
   std::vector<std::string> images;  ///< file names in out_dir
   std::vector<std::string> notes;   ///< paragraphs of the figure's section (plain text)
   /// Tables of the figure's section: [{"caption": s, "header": [s...], "rows": [[s...]...]}]
@@ -86,6 +110,12 @@ FigureResult figure_from_json(const nlohmann::ordered_json& j);
 
 /// Progress messages ("fig. 8: event-driven, 8 replicas to tau = 1e6 ...").
 using PaperProgress = std::function<void(const std::string&)>;
+
+/// A paragraph above the verdict table of the page and report.md; a caveat is marked as one.
+struct PageNote {
+  bool caveat = false;
+  std::string text;
+};
 
 class Paper {
  public:
@@ -107,6 +137,9 @@ class Paper {
   Provenance provenance() const;
   /// {"figures": [...], "meta": provenance}
   nlohmann::ordered_json json() const;
+  /// The paragraphs above the verdict table: the packing fraction and its reading, the caveat on the sigma of few
+  /// replicas, and, when `drawn` is false, that the page has no images (skipped as asked, or no gnuplot).
+  std::vector<PageNote> page_notes(bool drawn) const;
   /// Figures taken from an earlier, interrupted run of the same parameters.
   int resumed() const { return resumed_; }
 

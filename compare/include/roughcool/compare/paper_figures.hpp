@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "roughcool/compare/analyze.hpp"
 #include "roughcool/compare/paper.hpp"
+#include "roughcool/theory/shear_instability.hpp"
 #include "roughcool/theory/material.hpp"
 
 namespace roughcool::compare::detail {
@@ -53,6 +55,18 @@ struct Spread {
 };
 Spread spread(std::vector<double> x);
 
+/// The spatial and spin diagnostics (roughcool analyze, grid 4) of the final event-driven snapshot of each replica:
+/// medians and spreads over the replicas, and counts.
+struct FinalDiagnostics {
+  std::vector<SnapshotAnalysis> md;
+  Spread flow, fast_share, S_kmin, local_T;
+  int homogeneous = 0;
+  int lognormal_consistent = 0, spin_replicas = 0;  ///< replicas whose ln|omega| passes the log-normal KS test
+  std::vector<std::string> inhomogeneous_by;
+  BoxShearStability box;  ///< set by the caller (it needs the material and the box)
+};
+FinalDiagnostics diagnose_snapshots(const std::vector<std::string>& files);
+
 /// A number the paper prints, with where: a row of docs/paper-printed-values.csv (the build reads it).
 struct PrintedValue {
   int figure;            ///< the figure whose caption prints it
@@ -85,7 +99,13 @@ struct Estimate {
   double sigmas_from(double ref) const;
   /// How many standard deviations two estimates of the same kind differ by.
   double sigmas_from(const Estimate& other) const;
+  /// The standard error in the unit the sigma are counted in: spread, or ln(spread) when log.
+  double standard_error() const;
+  /// Degrees of freedom of the spread: n - 1 (the median's spread is given the same).
+  double dof() const { return n > 1 ? static_cast<double>(n - 1) : 0.0; }
 };
+/// The Welch-Satterthwaite degrees of freedom of the difference of two estimates (NaN spreads: 0).
+double welch_dof(const Estimate& a, const Estimate& b);
 /// The Estimate of per-replica values x (log: the values must be positive; others are dropped).
 Estimate estimate(std::vector<double> x, bool log);
 

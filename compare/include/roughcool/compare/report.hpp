@@ -4,6 +4,7 @@
 // snapshots, written as CSV tables, gnuplot plots and a Markdown report. The driver reads like the method:
 //   Report r(config); r.run();   // theory(), simulate(), diagnose(), write()
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,15 @@ struct ComparisonRow {
   double T_dsmc = 0, T_dsmc_se = 0, R_dsmc = 0, R_dsmc_se = 0;  ///< 0 when DSMC is off
 };
 
+/// What roughcool analyze (grid 4) measures on the final event-driven snapshot of each replica: medians over the
+/// replicas with the spread of the median (NaN with fewer than two), and counts.
+struct SnapshotSummary {
+  int replicas = 0, homogeneous = 0, spin_replicas = 0, lognormal_consistent = 0;
+  double flow_median = std::numeric_limits<double>::quiet_NaN(), flow_spread = std::numeric_limits<double>::quiet_NaN();
+  double fast_share_median = std::numeric_limits<double>::quiet_NaN(),
+         fast_share_spread = std::numeric_limits<double>::quiet_NaN();
+};
+
 class Report {
  public:
   explicit Report(ReportConfig config);
@@ -94,7 +104,7 @@ class Report {
   void replace_earlier_report() const;
   void theory();    ///< asymptotic state; the cooling curve is evaluated on the simulation's grid in simulate()
   void simulate();  ///< replicas of the event-driven simulation and of DSMC, then Eq. (18) at the same times
-  void diagnose();  ///< spin and velocity diagnostics of the pooled final snapshots
+  void diagnose();  ///< spin and velocity diagnostics of the pooled final snapshots, and their analysis per replica
   void write() const;
 
   const ReportConfig& config() const { return c_; }
@@ -111,6 +121,7 @@ class Report {
   const VectorDiagnostics& velocity() const { return vel_; }
   const VectorDiagnostics& dsmc_spin() const { return dsmc_spin_; }
   const LogHistogram& spin_histogram() const { return hist_; }
+  const SnapshotSummary& snapshots() const { return snap_; }
   std::uint64_t collisions() const { return collisions_; }
   double simulation_seconds() const { return sim_seconds_; }
 
@@ -121,6 +132,7 @@ class Report {
   std::vector<std::string> final_snapshots_, dsmc_snapshots_;
   VectorDiagnostics spin_, vel_, dsmc_spin_;
   LogHistogram hist_;
+  SnapshotSummary snap_;
   std::uint64_t collisions_ = 0;
   double sim_seconds_ = 0;
 };

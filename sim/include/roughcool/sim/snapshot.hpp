@@ -65,6 +65,9 @@ Provenance snapshot_provenance(std::string_view command, const std::string& mode
 
 namespace detail {
 std::uint32_t crc32(const void* data, std::size_t n);
+/// InputError (one line naming the file, the field and the row) for contents no run writes behind an intact frame:
+/// a non-finite number, a position outside [0, box_length), an id given to two rows.
+void check_snapshot_contents(const Snapshot& s, const std::string& path);
 /// Whole file; InputError naming `what` if it cannot be read.
 std::string read_file(const std::string& path, const std::string& what);
 }  // namespace detail
