@@ -164,3 +164,56 @@ execute_process(COMMAND ${PYTHON} ${WORK}/local_temperature.py ${WORK}/run/local
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "local_temperature.csv does not match T about the local flow of the snapshot (${rc}): ${out} ${err}")
 endif()
+
+# Snapshots whose checksum is intact but whose contents no run writes: one line naming the field, exit 2. A binary
+# snapshot (the format of earlier versions, docs/snapshots.md) with a NaN velocity, and HDF5 snapshots rewritten by
+# h5py with a position outside the box or an id given twice, their checksums made to match again. And an
+# event-driven binary snapshot (no positions) has the packing fraction its provenance records, not "not applicable".
+file(WRITE ${WORK}/bad_contents.py [=[
+import shutil, struct, sys, zlib
+import h5py
+what, src, dst = sys.argv[1:4]
+if what in ("nan", "binary_ok"):
+    N, prov = 4, b"program: roughcool\ncommand: sim\nN: 4\nphi: 0.101\n"
+    pad = (len(prov) + 7) // 8 * 8
+    H = 96 + pad
+    v = [0.5 * i - 1.0 for i in range(3 * N)]
+    w = [0.25 * i + 0.1 for i in range(3 * N)]
+    if what == "nan":
+        v[3] = float("nan")
+    head = b"RCSNAP01" + struct.pack("<IIQdddddQQQII", 2, H, N, 1.0, 1.0, 0.5, 0.1, 0.4, 1, 0, 10, 0, len(prov))
+    b = bytearray(head + prov + b"\0" * (pad - len(prov)) + struct.pack(f"<{6 * N}d", *(v + w)))
+    b[88:92] = struct.pack("<I", zlib.crc32(bytes(b)))
+    open(dst, "wb").write(b)
+    sys.exit(0)
+shutil.copy(src, dst)
+with h5py.File(dst, "r+") as f:
+    if what == "outside":
+        f["position"][2, 0] = f.attrs["box_length"] + 1.0
+    elif what == "duplicate":
+        ids = f["id"][:]
+        f["id"][1] = ids[0]
+b = bytearray(open(dst, "rb").read())
+b[16:24] = struct.pack("<Q", len(b))
+b[12:16] = struct.pack("<I", zlib.crc32(bytes(b[24:])))
+open(dst, "wb").write(b)
+]=])
+foreach(case "nan;velocity of row 1 \\(component 0\\) is nan" "outside;position of row 2 \\(component 0\\) is [0-9.]+, outside the box"
+             "duplicate;id [0-9]+ is given to more than one row")
+  list(GET case 0 what)
+  list(GET case 1 pattern)
+  execute_process(COMMAND ${PYTHON} ${WORK}/bad_contents.py ${what} ${s4} ${WORK}/bad_${what}.snap
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "could not write the ${what} snapshot (${rc}): ${err}")
+  endif()
+  run_bad("a snapshot with ${what} contents" ${WORK}/bad_${what}.snap)
+  execute_process(COMMAND ${EXE} analyze ${WORK}/bad_${what}.snap ERROR_VARIABLE err)
+  if(NOT err MATCHES "bad_${what}.snap': ${pattern}")
+    message(FATAL_ERROR "the ${what} snapshot is not refused for its field: '${err}'")
+  endif()
+endforeach()
+execute_process(COMMAND ${PYTHON} ${WORK}/bad_contents.py binary_ok ${s4} ${WORK}/old_binary.snap RESULT_VARIABLE rc)
+analyze_matches(ARGS ${WORK}/old_binary.snap --json
+  PATTERNS "\"phi\":0\\.101,\"phi_source\":\"recorded in the snapshot's provenance"
+           "\"spatial\":\"not applicable: the snapshots hold no positions")

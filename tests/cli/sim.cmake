@@ -138,8 +138,10 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "written with seed = 3, not 4: resume with 
 endif()
 
 # A killed run leaves its rows up to the last checkpoint in timeseries.csv, marked as still running; resumed,
-# it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed after 1.5 s.)
-set(slow --N 1000 --eps 0.999 --mu 0 --tau-max 1e6 --seed 2 --checkpoint-every 0 --out ${WORK}/killed)
+# it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed after 1.5 s. At phi = 0.101, where
+# equilibration takes less than the 1.5 s: in the dilute default box it may not have ended.)
+set(slow --N 1000 --paper-density radius --eps 0.999 --mu 0 --tau-max 1e6 --seed 2 --checkpoint-every 0
+    --out ${WORK}/killed)
 execute_process(COMMAND timeout -s KILL 1.5 ${EXE} sim ${slow} RESULT_VARIABLE rc)
 file(STRINGS ${WORK}/killed/timeseries.csv partial REGEX "^# stopped_by: still running")
 file(STRINGS ${WORK}/killed/timeseries.csv prows REGEX "^[0-9]")
