@@ -328,13 +328,14 @@ under "replicas"; snapshots (the files written), collisions, stopped_by, provena
 void bind_sim(py::module_& m) {
   static const std::string sim_doc = std::string(R"(Event-driven simulation of a freely cooling gas of rough spheres (the paper's protocol, Sec. 3.2).
 
-N spheres at volume fraction phi start on a simple-cubic lattice, equilibrate as elastic smooth spheres for
+N spheres at volume fraction phi (default 0.012625: the paper's rho = 0.101 read with a the diameter, as the command
+line's sim, report and paper; 0.101 is the radius reading) start on a simple-cubic lattice, equilibrate as elastic smooth spheres for
 `equilibration` collisions per particle, then cool with the material (eps, mu, beta0, q, beta_min) and cohesion
 kappa of Eq. (31) (units sqrt(T_tr(0))^(6/5)). tc: the t_c model duration in tau (0 = off). A run stops early at
 inelastic collapse (collision rate above collapse_ratio times Enskog's): a RuntimeWarning, and the rows before it
 are returned with stopped_by = 'inelastic collapse'. resume continues the run whose checkpoint is in out.
 )") + series_doc;
-  m.def("sim", &sim_py, py::kw_only(), ROUGHCOOL_MATERIAL_ARGS, py::arg("N") = 3250, py::arg("phi") = sim::Params{}.phi,
+  m.def("sim", &sim_py, py::kw_only(), ROUGHCOOL_MATERIAL_ARGS, py::arg("N") = 3250, py::arg("phi") = sim::paper_packing_fraction(sim::PaperDensity::diameter),
         py::arg("cohesion") = 0.0, py::arg("tc") = 0.0, py::arg("equilibration") = sim::Params{}.equilibration,
         py::arg("epoch") = sim::Params{}.epoch, py::arg("collapse_ratio") = sim::Params{}.collapse_ratio,
         py::arg("tau_max"), py::arg("out") = py::none(), py::arg("snapshot_tau") = py::none(),

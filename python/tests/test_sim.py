@@ -34,6 +34,13 @@ def test_sim_elastic_smooth_spheres_conserve_energy():
     assert s["provenance"]["command"] == "sim"
 
 
+def test_sim_default_packing_fraction_is_the_diameter_reading():
+    # As roughcool sim, report and paper: the paper's rho = 0.101 read with a the diameter, phi = rho / 8.
+    s = rc.sim(N=400, tau_max=0.1, equilibration=20)
+    assert s["provenance"]["phi"] == 0.101 / 8
+    assert "read with a the diameter" in s["provenance"]["phi_reading"]
+
+
 def test_sim_check_passes_after_an_equilibration_of_one_epoch():
     # The invariant check (no overlaps, momentum, energy bookkeeping) at every synchronisation point; with
     # equilibration 20 or 30 and epoch 20 the first check follows epochs of the equilibration alone.
