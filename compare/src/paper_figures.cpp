@@ -397,7 +397,7 @@ Plot scene_plot(const SceneRun& r, bool median_R, const std::string& title, cons
   k.curves = {{0, 1, 14, 0, CurveStyle::lines, "theory", 1}, {0, 1, 15, 0, CurveStyle::points, "MD", 2},
               {0, 1, 16, 0, CurveStyle::points, "DSMC", 3}};
   Panel s{"local slopes d ln X / d ln tau (Haff: -2)", "tau", "slope", AxisScale::log, AxisScale::linear};
-  s.key = "bottom left";
+  s.key = "top right";  // the slopes start near 0 and 1 and end at -2: the top right is free
   s.y_line = -2;
   s.curves = {{0, 1, 17, 0, CurveStyle::lines, "T theory", 1}, {0, 1, 18, 0, CurveStyle::lines, "R theory", 2},
               {0, 1, 19, 0, CurveStyle::points, "T MD", 1}, {0, 1, 20, 0, CurveStyle::points, "R MD", 2}};
@@ -1010,7 +1010,7 @@ FigureResult figure10(const FigureContext& ctx) {
   Panel ps{"local slope d ln R / d ln tau (Haff: -2)", "tau", "slope", AxisScale::log, AxisScale::linear};
   pR.key = pT.key = "bottom left";
   pq.key = "top left";
-  ps.key = "bottom left";
+  ps.key = "top right";  // the slopes end at -2, where a key at the bottom would cover them
   pq.y_line = 1;
   ps.y_line = -2;
   std::vector<std::vector<std::string>> spatial_rows, end_rows;
