@@ -60,7 +60,7 @@ function(analyze_matches)
 endfunction()
 
 # End to end: a short event-driven run and a DSMC run, analysed.
-must_run(sim --N 500 --tau-max 4 --snapshot-tau 2,4 --seed 3 --out ${WORK}/run)
+must_run(sim --paper-density radius --N 500 --tau-max 4 --snapshot-tau 2,4 --seed 3 --out ${WORK}/run)
 must_run(dsmc --N 500 --tau-max 2 --snapshot-tau 2 --seed 3 --out ${WORK}/dsmc)
 set(s2 ${WORK}/run/snapshot_000_tau_2.h5)
 set(s4 ${WORK}/run/snapshot_001_tau_4.h5)
@@ -79,7 +79,7 @@ execute_process(COMMAND head -c 3000 ${s4} OUTPUT_FILE ${WORK}/truncated.h5)
 run_bad("truncated snapshot" ${WORK}/truncated.h5)
 run_bad("foreign file (a time series)" ${WORK}/run/timeseries.csv)
 run_bad("event-driven and DSMC snapshots together" ${s4} ${d2})
-must_run(sim --N 500 --eps 0.5 --tau-max 2 --snapshot-tau 2 --seed 3 --out ${WORK}/other)
+must_run(sim --paper-density radius --N 500 --eps 0.5 --tau-max 2 --snapshot-tau 2 --seed 3 --out ${WORK}/other)
 run_bad("snapshots of different eps" ${s2} ${WORK}/other/snapshot_000_tau_2.h5)
 execute_process(COMMAND ${EXE} analyze ${s2} ${WORK}/other/snapshot_000_tau_2.h5 ERROR_VARIABLE err)
 if(NOT err MATCHES "does not match .*: eps = 0.5 against 0.9")
@@ -87,7 +87,7 @@ if(NOT err MATCHES "does not match .*: eps = 0.5 against 0.9")
 endif()
 
 # The commands of docs/analyze.md ("What the paper's scenes show"), as printed there, and the claims made of them.
-must_run(sim --tau-max 1e4 --snapshot-tau 10,100,1000,1e4 --replicas 4 --threads 1 --out ${WORK}/fig2)
+must_run(sim --paper-density radius --tau-max 1e4 --snapshot-tau 10,100,1000,1e4 --replicas 4 --threads 1 --out ${WORK}/fig2)
 file(GLOB fig2 ${WORK}/fig2/replica_*/snapshot_003_tau_10000.h5)
 analyze_matches(ARGS ${fig2} PATTERNS "spatial.homogeneous = false\n" "spatial.homogeneous_snapshots = 0\n"
                                       "spin.fast_spinner_count = 0 ")
@@ -96,7 +96,7 @@ analyze_matches(ARGS ${fig2_early} PATTERNS "spatial.homogeneous = true\n")
 must_run(sim --phi 0.0126 --tau-max 1e4 --snapshot-tau 1e3,1e4 --replicas 4 --threads 1 --out ${WORK}/fig2_dilute)
 file(GLOB dilute ${WORK}/fig2_dilute/replica_*/snapshot_001_tau_10000.h5)
 analyze_matches(ARGS ${dilute} PATTERNS "spatial.homogeneous = true\n" "spatial.homogeneous_snapshots = 4\n")
-must_run(sim --eps 0.87 --mu 0.25 --beta0 0.43 --tau-max 1e6 --snapshot-tau 1e4,1e5,1e6 --out ${WORK}/fig8)
+must_run(sim --paper-density radius --eps 0.87 --mu 0.25 --beta0 0.43 --tau-max 1e6 --snapshot-tau 1e4,1e5,1e6 --out ${WORK}/fig8)
 file(GLOB fig8 ${WORK}/fig8/snapshot_*.h5)
 analyze_matches(ARGS ${fig8} PATTERNS "persistence.top_spinner_persistence = 1 " "spin.lognormal_verdict = rejected\n")
 analyze_matches(ARGS ${WORK}/fig8/snapshot_002_tau_1e+06.h5
@@ -165,3 +165,56 @@ execute_process(COMMAND ${PYTHON} ${WORK}/local_temperature.py ${WORK}/run/local
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "local_temperature.csv does not match T about the local flow of the snapshot (${rc}): ${out} ${err}")
 endif()
+
+# Snapshots whose checksum is intact but whose contents no run writes: one line naming the field, exit 2. A binary
+# snapshot (the format of earlier versions, docs/snapshots.md) with a NaN velocity, and HDF5 snapshots rewritten by
+# h5py with a position outside the box or an id given twice, their checksums made to match again. And an
+# event-driven binary snapshot (no positions) has the packing fraction its provenance records, not "not applicable".
+file(WRITE ${WORK}/bad_contents.py [=[
+import shutil, struct, sys, zlib
+import h5py
+what, src, dst = sys.argv[1:4]
+if what in ("nan", "binary_ok"):
+    N, prov = 4, b"program: roughcool\ncommand: sim\nN: 4\nphi: 0.101\n"
+    pad = (len(prov) + 7) // 8 * 8
+    H = 96 + pad
+    v = [0.5 * i - 1.0 for i in range(3 * N)]
+    w = [0.25 * i + 0.1 for i in range(3 * N)]
+    if what == "nan":
+        v[3] = float("nan")
+    head = b"RCSNAP01" + struct.pack("<IIQdddddQQQII", 2, H, N, 1.0, 1.0, 0.5, 0.1, 0.4, 1, 0, 10, 0, len(prov))
+    b = bytearray(head + prov + b"\0" * (pad - len(prov)) + struct.pack(f"<{6 * N}d", *(v + w)))
+    b[88:92] = struct.pack("<I", zlib.crc32(bytes(b)))
+    open(dst, "wb").write(b)
+    sys.exit(0)
+shutil.copy(src, dst)
+with h5py.File(dst, "r+") as f:
+    if what == "outside":
+        f["position"][2, 0] = f.attrs["box_length"] + 1.0
+    elif what == "duplicate":
+        ids = f["id"][:]
+        f["id"][1] = ids[0]
+b = bytearray(open(dst, "rb").read())
+b[16:24] = struct.pack("<Q", len(b))
+b[12:16] = struct.pack("<I", zlib.crc32(bytes(b[24:])))
+open(dst, "wb").write(b)
+]=])
+foreach(case "nan;velocity of row 1 \\(component 0\\) is nan" "outside;position of row 2 \\(component 0\\) is [0-9.]+, outside the box"
+             "duplicate;id [0-9]+ is given to more than one row")
+  list(GET case 0 what)
+  list(GET case 1 pattern)
+  execute_process(COMMAND ${PYTHON} ${WORK}/bad_contents.py ${what} ${s4} ${WORK}/bad_${what}.snap
+                  RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "could not write the ${what} snapshot (${rc}): ${err}")
+  endif()
+  run_bad("a snapshot with ${what} contents" ${WORK}/bad_${what}.snap)
+  execute_process(COMMAND ${EXE} analyze ${WORK}/bad_${what}.snap ERROR_VARIABLE err)
+  if(NOT err MATCHES "bad_${what}.snap': ${pattern}")
+    message(FATAL_ERROR "the ${what} snapshot is not refused for its field: '${err}'")
+  endif()
+endforeach()
+execute_process(COMMAND ${PYTHON} ${WORK}/bad_contents.py binary_ok ${s4} ${WORK}/old_binary.snap RESULT_VARIABLE rc)
+analyze_matches(ARGS ${WORK}/old_binary.snap --json
+  PATTERNS "\"phi\":0\\.101,\"phi_source\":\"recorded in the snapshot's provenance"
+           "\"spatial\":\"not applicable: the snapshots hold no positions")
