@@ -71,4 +71,5 @@ install(FILES ${roughcool_python_files} DESTINATION ${ROUGHCOOL_PYTHON_INSTALL_D
 
 if(ROUGHCOOL_BUILD_TESTS)
   include(${CMAKE_CURRENT_SOURCE_DIR}/tests/tests.cmake)
+  roughcool_scale_test_timeouts()
 endif()

@@ -6,14 +6,33 @@ add_library(roughcool_catch_main STATIC catch_main.cpp)
 target_link_libraries(roughcool_catch_main PUBLIC Catch2::Catch2)
 target_compile_features(roughcool_catch_main PUBLIC cxx_std_20)
 
-# roughcool_add_test(NAME SOURCES... LIBS ...): one executable per header under test.
+# The sanitized stage of continuous integration (.ci/run): the fast tests of the readers of outside bytes
+# (checkpoints, snapshots, materials files and grids, option values), built by the target sanitize-ci and
+# selected by the label sanitize-ci (docs/testing.md).
+add_custom_target(sanitize-ci)
+
+# roughcool_add_test(NAME SOURCES... LIBS ... [SANITIZE_CI all|<Catch tag>]): one executable per header under test.
+# SANITIZE_CI: its tests, or those with the tag, belong to the sanitized stage of continuous integration.
 function(roughcool_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "" "SANITIZE_CI" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE roughcool_catch_main ${arg_LIBS})
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+  math(EXPR timeout "300 * ${ROUGHCOOL_TEST_TIMEOUT_FACTOR}")
   # -w NoTests: a test name that ctest cannot pass to Catch (e.g. one with a ";") fails instead of running nothing.
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT 300)
+  set(discover TEST_PREFIX "${name}: " EXTRA_ARGS -w NoTests)
+  if(NOT arg_SANITIZE_CI)
+    catch_discover_tests(${name} ${discover} PROPERTIES TIMEOUT ${timeout})
+    return()
+  endif()
+  add_dependencies(sanitize-ci ${name})
+  if(arg_SANITIZE_CI STREQUAL "all")
+    catch_discover_tests(${name} ${discover} PROPERTIES TIMEOUT ${timeout} LABELS sanitize-ci)
+  else()
+    catch_discover_tests(${name} ${discover} TEST_SPEC "${arg_SANITIZE_CI}" TEST_LIST ${name}_ci_tests
+                         PROPERTIES TIMEOUT ${timeout} LABELS sanitize-ci)
+    catch_discover_tests(${name} ${discover} TEST_SPEC "~${arg_SANITIZE_CI}" PROPERTIES TIMEOUT ${timeout})
+  endif()
 endfunction()
 
 roughcool_add_test(test_collision SOURCES test_collision.cpp LIBS roughcool::theory)
@@ -36,7 +55,7 @@ roughcool_add_test(test_output_file SOURCES test_output_file.cpp LIBS roughcool:
 roughcool_add_test(test_diagnostics SOURCES test_diagnostics.cpp LIBS roughcool::compare)
 roughcool_add_test(test_report SOURCES test_report.cpp LIBS roughcool::compare)
 roughcool_add_test(test_derivation SOURCES test_derivation.cpp LIBS roughcool::compare)
-roughcool_add_test(test_sweep SOURCES test_sweep.cpp LIBS roughcool::compare)
+roughcool_add_test(test_sweep SOURCES test_sweep.cpp LIBS roughcool::compare SANITIZE_CI [input])
 roughcool_add_test(test_plot SOURCES test_plot.cpp LIBS roughcool::compare)
 roughcool_add_test(test_paper SOURCES test_paper.cpp LIBS roughcool::compare)
 roughcool_add_test(test_paper_figures SOURCES test_paper_figures.cpp LIBS roughcool::compare)
@@ -88,12 +107,14 @@ endforeach()
 
 
 roughcool_add_test(test_simulation SOURCES test_simulation.cpp LIBS roughcool::sim)
-roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim)
-roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim)
-roughcool_add_test(test_snapshot_hdf5 SOURCES test_snapshot_hdf5.cpp LIBS roughcool::sim HDF5::HDF5)
+roughcool_add_test(test_run SOURCES test_run.cpp LIBS roughcool::sim SANITIZE_CI all)
+roughcool_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS roughcool::sim SANITIZE_CI all)
+roughcool_add_test(test_snapshot_hdf5 SOURCES test_snapshot_hdf5.cpp LIBS roughcool::sim HDF5::HDF5 SANITIZE_CI all)
 roughcool_add_test(test_analyze SOURCES test_analyze.cpp LIBS roughcool::compare)
-roughcool_add_test(test_protocol SOURCES test_protocol.cpp LIBS roughcool::sim)
+roughcool_add_test(test_protocol SOURCES test_protocol.cpp LIBS roughcool::sim SANITIZE_CI all)
 roughcool_add_test(test_dsmc SOURCES test_dsmc.cpp LIBS roughcool::sim)
 
 # Fuzz targets and the replay of their corpus (tests/fuzz).
 add_subdirectory(fuzz)
+
+roughcool_scale_test_timeouts()

@@ -75,7 +75,8 @@ double number(const std::string& s) { return std::stod(s); }
 
 }  // namespace
 
-TEST_CASE("A materials file: columns in any order, optional q and beta_min, comments and blank lines skipped") {
+TEST_CASE("A materials file: columns in any order, optional q and beta_min, comments and blank lines skipped",
+          "[input]") {
   const auto p = parse_materials("# a comment\nmu,name,beta0,eps,q\n\n0.5, glass ,0.4,0.9,0.5\ninf,rubber,-0.2,0.7,0.4\n",
                                  "m.csv");
   REQUIRE(p.size() == 2);
@@ -88,7 +89,7 @@ TEST_CASE("A materials file: columns in any order, optional q and beta_min, comm
   CHECK(std::isinf(p[1].material.mu));
 }
 
-TEST_CASE("A malformed materials file is refused naming the line and the column") {
+TEST_CASE("A malformed materials file is refused naming the line and the column", "[input]") {
   const std::string h = "name,eps,mu,beta0\n";
   CHECK(message_of(h + "a,0.9,0.5,0.5\nb,0.9,abc,0.5\n") == "m.csv: line 3, column mu: 'abc' is not a number");
   CHECK(message_of(h + "a,1.5,0.5,0.5\n").rfind("m.csv: line 2, column eps: eps = 1.5 is out of range", 0) == 0);
@@ -102,7 +103,8 @@ TEST_CASE("A malformed materials file is refused naming the line and the column"
   CHECK(message_of(h + "a,0.9,nan,0.5\n") == "m.csv: line 2, column mu: 'nan' is not a number");
 }
 
-TEST_CASE("Grid axes: ranges include both ends, lists keep their order, the product varies the last axis fastest") {
+TEST_CASE("Grid axes: ranges include both ends, lists keep their order, the product varies the last axis fastest",
+          "[input]") {
   const auto eps = parse_grid_axis("eps=0.5:0.9:3");
   REQUIRE(eps.values.size() == 3);
   CHECK(eps.values[0] == 0.5);
@@ -118,7 +120,7 @@ TEST_CASE("Grid axes: ranges include both ends, lists keep their order, the prod
   CHECK(pts[5].material.q == 0.5);
 }
 
-TEST_CASE("A malformed grid is refused naming the axis and the field") {
+TEST_CASE("A malformed grid is refused naming the axis and the field", "[input]") {
   CHECK(grid_message("eps=0.5:x:3").find("grid axis 'eps=0.5:x:3': field HI = 'x' is not a finite number") == 0);
   CHECK(grid_message("eps=0.5:0.9:2.5").find("grid axis 'eps=0.5:0.9:2.5': field N = '2.5' is not an integer") == 0);
   CHECK(grid_message("eps=0.9:0.5:3").find("field HI = '0.5' is not above LO") != std::string::npos);
@@ -130,7 +132,7 @@ TEST_CASE("A malformed grid is refused naming the axis and the field") {
                     Catch::Contains("the parameter mu has an axis already"));
 }
 
-TEST_CASE("Grid errors carry the axis and the reason apart, and name no command-line option") {
+TEST_CASE("Grid errors carry the axis and the reason apart, and name no command-line option", "[input]") {
   try {
     grid_points({parse_grid_axis("eps=0.5:1.5:3")}, Material{});
     FAIL("an axis out of range was accepted");

@@ -51,6 +51,7 @@ add_test(NAME cli_sweep_docs
   COMMAND bash -c "rm -rf docs_sweep && mkdir docs_sweep && cp '${PROJECT_SOURCE_DIR}/docs/sweep-materials.csv' docs_sweep/ && cd docs_sweep && DOC_SHELL=1 DOC_MPIEXEC='${MPIEXEC_EXECUTABLE}' bash '${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh' '$<TARGET_FILE:roughcool>' '${PROJECT_SOURCE_DIR}/docs/sweep.md'"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_sweep_docs PROPERTIES TIMEOUT 300)
+roughcool_mpi_test_environment(cli_sweep_serial_mpi_resume cli_sweep_docs)
 
 # The event-driven engine: a rough-phase point (eps 0.9, beta0 0.5, mu 0.8 > mu2 = 0.2294, Eq. (27)) keeps R/T
 # bounded, as the theory expects; the tail theory has spins above a threshold escape (finite mu, no floor), but a

@@ -15,17 +15,18 @@ function(roughcool_fuzz_target name)
   target_link_libraries(fuzz_replay_${name} PRIVATE ${arg_LIBS})
   target_include_directories(fuzz_replay_${name} PRIVATE ${arg_INCLUDES})
   target_compile_options(fuzz_replay_${name} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+  add_dependencies(sanitize-ci fuzz_replay_${name})
   add_test(NAME fuzz_replay_${name} COMMAND fuzz_replay_${name} ${roughcool_fuzz_dir}/corpus/${name}
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(fuzz_replay_${name} PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION "(^|\n)replayed [1-9]"
-                       ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+                       ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR} LABELS sanitize-ci)
   file(GLOB regressions ${roughcool_fuzz_dir}/regressions/${name}/*)
   foreach(input IN LISTS regressions)
     get_filename_component(what ${input} NAME)
     add_test(NAME fuzz_regression_${name}_${what} COMMAND fuzz_replay_${name} ${input}
              WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
     set_tests_properties(fuzz_regression_${name}_${what} PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "(^|\n)replayed 1 "
-                         ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+                         ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR} LABELS sanitize-ci)
   endforeach()
   if(ROUGHCOOL_FUZZ)
     add_executable(fuzz_${name} fuzz_${name}.cpp ${arg_SOURCES})
@@ -78,3 +79,5 @@ add_test(NAME docs_testing_commands
          COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DBIN=${PROJECT_BINARY_DIR} -DFUZZ=${ROUGHCOOL_FUZZ}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/docs_commands.cmake)
 set_tests_properties(docs_testing_commands PROPERTIES TIMEOUT 300 ENVIRONMENT TMPDIR=${CMAKE_CURRENT_BINARY_DIR})
+
+roughcool_scale_test_timeouts()

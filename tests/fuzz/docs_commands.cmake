@@ -1,7 +1,8 @@
 # Runs the commands shown in docs/testing.md, as written there up to the directories (build/ and build-fuzz/
 # become this build tree, tests/ the source tree's) and the length of a fuzz run (-runs=2000). The sanitized
-# suite's command, a second full build, is not run here. The fuzz build's commands
-# run only in a fuzz build (FUZZ=ON).
+# builds are not made here: the command of the sanitized stage of continuous integration must be the one .ci/run
+# runs (each of its parts a line of .ci/run), and the whole sanitized suite's, a second full build, is run by hand.
+# The fuzz build's commands run only in a fuzz build (FUZZ=ON).
 # Run as: cmake -DSRC=<source dir> -DBIN=<build dir> -DFUZZ=ON|OFF -P docs_commands.cmake
 file(STRINGS ${SRC}/docs/testing.md lines)
 set(ran 0)
@@ -10,6 +11,17 @@ foreach(line IN LISTS lines)
     continue()
   endif()
   set(command "${CMAKE_MATCH_1}")
+  if(command MATCHES "--target sanitize-ci")
+    file(STRINGS ${SRC}/.ci/run ci_lines)
+    string(REPLACE " && " ";" parts "${command}")
+    foreach(part IN LISTS parts)
+      list(FIND ci_lines "${part}" at)
+      if(at EQUAL -1)
+        message(FATAL_ERROR "docs/testing.md shows a command of the sanitized CI stage that .ci/run does not run: ${part}")
+      endif()
+    endforeach()
+    continue()
+  endif()
   if(command MATCHES "ROUGHCOOL_SANITIZE=ON")
     # A second full build, run by hand: with it .ci/run would exceed its time limit (docs/testing.md).
     continue()
