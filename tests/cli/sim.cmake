@@ -136,9 +136,13 @@ if(NOT rc EQUAL 2 OR NOT err MATCHES "written with seed = 3, not 4: resume with 
 endif()
 
 # A killed run leaves its rows up to the last checkpoint in timeseries.csv, marked as still running; resumed,
-# it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed after 1.5 s.)
+# it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed by SIGKILL as soon as its file
+# holds two rows, within 60 s: a fixed delay is too short for a sanitized build or a loaded machine.)
 set(slow --N 1000 --eps 0.999 --mu 0 --tau-max 1e6 --seed 2 --checkpoint-every 0 --out ${WORK}/killed)
-execute_process(COMMAND timeout -s KILL 1.5 ${EXE} sim ${slow} RESULT_VARIABLE rc)
+set(rows_file ${WORK}/killed/timeseries.csv)
+execute_process(COMMAND bash -c "\"$0\" sim \"$@\" & pid=$!
+  for i in $(seq 1200); do [ \"$(grep -sc '^[0-9]' '${rows_file}')\" -ge 2 ] 2>/dev/null && break; sleep 0.05; done
+  kill -KILL $pid; wait $pid" ${EXE} ${slow} RESULT_VARIABLE rc)
 file(STRINGS ${WORK}/killed/timeseries.csv partial REGEX "^# stopped_by: still running")
 file(STRINGS ${WORK}/killed/timeseries.csv prows REGEX "^[0-9]")
 list(LENGTH prows np)
