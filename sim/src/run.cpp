@@ -94,9 +94,10 @@ Simulation decode_checkpoint(const std::string& path, const Params& p, const Run
   if (get<std::uint64_t>(payload, pos) != p.stream) throw bad("was written for a different replica");
   for (const auto& [name, value] : identity(p)) {
     const double stored = get<double>(payload, pos);
-    // The queue is stored as its enum's number: said by name.
-    const auto shown = [&name](double v) {
-      const bool queue = std::string_view(name) == "queue" && v >= 0.0 && v <= 255.0 && v == std::floor(v);
+    // The queue is stored as its enum's number: said by name. (Clang 14 cannot capture a structured binding.)
+    const std::string_view key = name;
+    const auto shown = [key](double v) {
+      const bool queue = key == "queue" && v >= 0.0 && v <= 255.0 && v == std::floor(v);
       return queue ? std::string(enum_name(static_cast<QueueKind>(static_cast<int>(v)))) : fmt::format("{}", v);
     };
     if (!(stored == value || (std::isnan(stored) && std::isnan(value))))
