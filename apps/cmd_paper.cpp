@@ -47,6 +47,13 @@ PaperResult run_paper(const PaperArgs& a) {
   compare::PaperConfig c = a.config;
   c.plots = !a.no_plots;
   auto paper = std::make_shared<compare::Paper>(c);
+  // Processor time per replica as measured at the default density (docs/paper.md: 40 s quick with 2, 151 s full with 8).
+  const double seconds = (c.quick ? 40.0 / 2 : 151.0 / 8) * paper->replicas();
+  announce_long_work("paper",
+                     fmt::format("{} mode, {} replicas: about {:.0f} s of processor time as measured in docs/paper.md, "
+                                 "on one core",
+                                 c.quick ? "quick" : "full", paper->replicas(), seconds),
+                     seconds);
   paper->run(a.progress);
   return {paper};
 }

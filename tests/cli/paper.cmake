@@ -34,6 +34,12 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   add_test(NAME cli_paper_page_in_chromium
     COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/paper_page.sh ${CMAKE_CURRENT_BINARY_DIR}/cli_paper/quick)
   set_tests_properties(cli_paper_page_in_chromium PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED paper_page SKIP_RETURN_CODE 77)
+  # The full mode ran for minutes without saying so: its cost comes first (killed after 3 s: only that line matters).
+  add_test(NAME cli_paper_full_announces_its_cost
+    COMMAND bash -c "rm -rf paper_full_cost && timeout -s KILL 3 $<TARGET_FILE:roughcool> paper --out paper_full_cost 2>&1 >/dev/null | head -1"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_paper_full_announces_its_cost PROPERTIES PASS_REGULAR_EXPRESSION
+    "^paper: full mode, 8 replicas: about 151 s of processor time as measured in docs/paper.md, on one core: some 3 min")
   return()
 endif()
 

@@ -35,3 +35,5 @@ add_test(NAME cli_tail_escape_dsmc
   COMMAND env FLOOR_MUST_BE_EMPTY=1 bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/escape_dsmc.sh $<TARGET_FILE:roughcool> 20000 2 100,1000,10000
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_tail_escape_dsmc PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "escape_dsmc: done")
+# The refusal of a tiny mu named an R(0) the tail command does not take.
+roughcool_cli_test(tail_tiny_mu_in_its_terms 2 "--mu: mu = 1e-300 is out of range: allowed 0 or \\[1e-150, inf\\): the bulk's cooling state, reached from R = 0" tail --mu 1e-300)

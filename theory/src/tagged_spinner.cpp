@@ -220,7 +220,17 @@ TailTheory tail_theory(const Material& m, const TailOptions& opt) {
   }
   // The HCS the theory reaches from T = 1, R = 0.
   const std::vector<double> taus = log_spaced(1e-3, 1e12, 301);
-  const CoolingResult cr = cool(m, 1.0, 0.0, taus, CoolingOptions{});
+  const CoolingResult cr = [&] {
+    try {
+      return cool(m, 1.0, 0.0, taus, CoolingOptions{});
+    } catch (const InvalidParameter& e) {
+      if (e.name() != "mu") throw;
+      // Said in the tail's terms: the user gave no R(0).
+      throw InvalidParameter("mu", "0 or [1e-150, inf): the bulk's cooling state, reached from R = 0, makes spin at a "
+                                   "rate of order mu^2, which a double cannot hold below",
+                             m.mu);
+    }
+  }();
   const CoolingPoint& last = cr.points.back();
   const double ratio_end = last.R / last.T;
   // The stationary ratio: where the integration handed over to the fixed point, or (slow algebraic approach near the
