@@ -252,6 +252,10 @@ std::string message_with_flag(const InvalidParameter& e, const CLI::App* command
     flush();
     what.replace(allowed_at, e.allowed().size(), allowed);
   }
+  // The value is named as the flag spells it ("--tau-max: tau-max = ..." rather than the library's tau_max, "--R0: R0"
+  // rather than r0).
+  const std::string named = e.name() + " = ";
+  if (what.starts_with(named)) what.replace(0, e.name().size(), flag.substr(2));
   // The form of CLI11's own errors: "--flag: message".
   return flag + ": " + what;
 }

@@ -80,7 +80,8 @@ std::string parse_error_message(const CLI::ParseError& e, const CLI::App& app) {
   }
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&e)) {
     const std::string flag = what.substr(0, what.find(':'));
-    if (what.find("At Most") != std::string::npos) return fmt::format("{}: given more than once; give it once", flag);
+    if (what.find("At Most") != std::string::npos)
+      return fmt::format("{}: given more than once; give it once ({})", flag, help);
     if (what.find("missing") != std::string::npos) return fmt::format("{}: a value is missing after it ({})", flag, help);
   }
   return what;

@@ -8,7 +8,7 @@ roughcool_cli_test(cool_beta0_range 2 "beta0 = -1 is out of range" cool --beta0 
 roughcool_cli_test(cool_mu_negative 2 "mu = -0.1 is out of range" cool --mu -0.1)
 roughcool_cli_test(cool_mu_nan 2 "mu = nan is out of range" cool --mu nan)
 roughcool_cli_test(cool_q_range 2 "q = 0.9 is out of range: allowed \\[1e-12, 2/3\\]" cool --q 0.9)
-roughcool_cli_test(cool_beta_min_range 2 "beta_min = 0.7 is out of range: allowed \\[-1, beta0\\]" cool --beta-min 0.7)
+roughcool_cli_test(cool_beta_min_range 2 "--beta-min: beta-min = 0.7 is out of range: allowed \\[-1, beta0\\]" cool --beta-min 0.7)
 roughcool_cli_test(cool_T0_range 2 "T0 = 0 is out of range" cool --T0 0)
 roughcool_cli_test(cool_R0_range 2 "R0 = -1 is out of range" cool --R0 -1)
 roughcool_cli_test(cool_tau_not_increasing 2 "tau = 1 is out of range: allowed strictly increasing" cool --tau 1,2,1)
@@ -61,9 +61,9 @@ roughcool_cli_test(cool_points_1e8_range 2 "points = 100000000 is out of range: 
                    cool --points 100000000)
 # A fixed rk4 step too small to reach the last output within the step budget is refused up front (it ended in
 # exit 1 with the integrator's message after 1e7 steps).
-roughcool_cli_test(cool_rk4_step_too_small 2 "--rk4-step: rk4_step = 1e-300 is out of range: allowed \\[" cool --method rk4 --rk4-step 1e-300 --points 3)
+roughcool_cli_test(cool_rk4_step_too_small 2 "--rk4-step: rk4-step = 1e-300 is out of range: allowed \\[" cool --method rk4 --rk4-step 1e-300 --points 3)
 # A first output time so early that R (made from R(0) = 0 like tau) is below the doubles names that time, not --T0.
-roughcool_cli_test(cool_tau_min_1e-320_names_tau_min 2 "--tau-min: tau_min = 1e-320 is out of range: allowed output times >= 3\\.47e-307: with R\\(0\\) = 0"
+roughcool_cli_test(cool_tau_min_1e-320_names_tau_min 2 "--tau-min: tau-min = 1e-320 is out of range: allowed output times >= 3\\.47e-307: with R\\(0\\) = 0"
                    cool --tau-min 1e-320)
 roughcool_cli_test(cool_tau_list_1e-320_names_tau 2 "--tau: tau = 1e-320 is out of range: allowed output times >= 3\\.47e-307"
                    cool --tau 1e-320,1)

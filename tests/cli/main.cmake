@@ -22,4 +22,4 @@ roughcool_cli_test(no_command_lists_commands 2 "^roughcool: error: no command gi
 roughcool_cli_test(unexpected_positional_named 2 "unexpected argument 'extra' for cool: cool takes options only \\(roughcool cool --help\\)" cool extra)
 roughcool_cli_test(unknown_option_named 2 "unknown option '--bogus' for cool \\(its options: roughcool cool --help\\)" cool --bogus 1)
 roughcool_cli_test(option_value_missing 2 "--eps: a value is missing after it" cool --eps)
-roughcool_cli_test(option_given_twice 2 "--eps: given more than once. give it once" cool --eps 1 --eps 0.5)
+roughcool_cli_test(option_given_twice 2 "--eps: given more than once. give it once \\(roughcool cool --help\\)" cool --eps 1 --eps 0.5)

@@ -19,8 +19,8 @@ roughcool_cli_test(rates_unknown_method 2 "method = simpson is out of range: all
 roughcool_cli_test(rates_eps_range 2 "eps = 1.5 is out of range: allowed \\[0, 1\\]" rates --eps 1.5)
 roughcool_cli_test(rates_kappa_needs_montecarlo 2 "kappa = 1 is out of range" rates --kappa 1)
 # kappa's range said "[0, inf)" and its check stopped at 1e300: the library's check, inf refused.
-roughcool_cli_test(rates_kappa_negative 2 "--kappa: cohesion = -1 is out of range: allowed \\[0, inf\\)" rates --method montecarlo --kappa -1)
-roughcool_cli_test(rates_kappa_inf 2 "--kappa: cohesion = inf is out of range: allowed \\[0, inf\\)" rates --method montecarlo --kappa inf)
+roughcool_cli_test(rates_kappa_negative 2 "--kappa: kappa = -1 is out of range: allowed \\[0, inf\\)" rates --method montecarlo --kappa -1)
+roughcool_cli_test(rates_kappa_inf 2 "--kappa: kappa = inf is out of range: allowed \\[0, inf\\)" rates --method montecarlo --kappa inf)
 roughcool_cli_test(rates_samples_range 2 "samples = 1 is out of range" rates --method montecarlo --samples 1)
 # The commands shown in docs/rates.md, exactly as written there.
 roughcool_cli_test(docs_rates_closed 0 "\"method\":\"closed\"" rates --R 0.4 --method closed --json)

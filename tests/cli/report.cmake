@@ -52,7 +52,7 @@ add_test(NAME cli_report_refused_keeps_earlier
     ! $<TARGET_FILE:roughcool> report --N 100 --tau-max 1 --dsmc-N 1000000000 -o $d 2>/dev/null; \
     grep -q earlier $d/report.md && test ! -e $d/sim"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-roughcool_cli_test(report_dsmc_N_names_its_flag 2 "^roughcool: error: --dsmc-N: dsmc_N = " report --N 100 --tau-max 1 --dsmc-N 1000000000 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_dsmc_N)
+roughcool_cli_test(report_dsmc_N_names_its_flag 2 "^roughcool: error: --dsmc-N: dsmc-N = " report --N 100 --tau-max 1 --dsmc-N 1000000000 -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_dsmc_N)
 # The report runs roughcool analyze on the final snapshot of every replica: medians, spreads and counts in its JSON
 # (and report.md).
 roughcool_cli_test(report_analyzes_its_snapshots 0 "\"snapshots\":{\"replicas\":2,\"flow_energy_fraction_median\":[-0-9.e]+,\"flow_energy_fraction_spread\":[0-9.e-]+,\"homogeneous_replicas\":[0-2],\"fast_spinner_share_median\":[0-9.e-]+,\"fast_spinner_share_spread\":[0-9.e-]+,\"lognormal_consistent_replicas\":[0-2],\"spin_replicas\":2}"

@@ -19,8 +19,8 @@ roughcool_cli_test(sonine_trajectory 0 "^10000,2\\.657559[0-9]*e-06,"
   sonine --eps 0.9 --mu 0.5 --beta0 0.5 --tau-max 1e4 --points 5)
 # Bad input: one line naming the option and its range, exit 2.
 roughcool_cli_test(sonine_bad_eps 2 "--eps: eps = 1\\.5 is out of range: allowed \\[0, 1\\]" sonine --eps 1.5)
-roughcool_cli_test(sonine_bad_tol 2 "--rel-tol: rel_tol = 0 is out of range: allowed \\[1e-14, 1e-2\\]" sonine --rel-tol 0)
-roughcool_cli_test(sonine_bad_r0 2 "--R0: r0 = 0 is out of range: allowed \\(0, 1e6\\]" sonine --R0 0 --tau-max 10)
+roughcool_cli_test(sonine_bad_tol 2 "--rel-tol: rel-tol = 0 is out of range: allowed \\[1e-14, 1e-2\\]" sonine --rel-tol 0)
+roughcool_cli_test(sonine_bad_r0 2 "--R0: R0 = 0 is out of range: allowed \\(0, 1e6\\]" sonine --R0 0 --tau-max 10)
 roughcool_cli_test(sonine_bad_mu 2 "--mu" sonine --mu -1)
 # docs/sonine.md: every command in it is run and every line shown below it must be in its output.
 add_test(NAME cli_sonine_doc_current
@@ -52,4 +52,4 @@ roughcool_cli_test(sonine_tiny_q_refused 2 "--q: q = 1e-12 is out of range: allo
 roughcool_cli_test(sonine_q_1e-4_refused 2 "--q: q = 0.0001 is out of range: allowed \\[1e-3, 2/3\\]" sonine --q 1e-4 --R0 1)
 roughcool_cli_test(sonine_q_1e-3_runs 0 "a20" sonine --q 1e-3)
 # --tau-max 1e300 was refused naming no option and quoting a point inside the grid (tau = 1412537544622.7554).
-roughcool_cli_test(sonine_tau_max_range 2 "--tau-max: tau_max = 1e\\+300 is out of range: allowed \\(--tau-min, 1e12\\]" sonine --tau-max 1e300)
+roughcool_cli_test(sonine_tau_max_range 2 "--tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, 1e12\\]" sonine --tau-max 1e300)

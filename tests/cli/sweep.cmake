@@ -29,7 +29,7 @@ roughcool_cli_test(sweep_replicas_not_theory 2 "--replicas is not an option of -
                    sweep --grid mu=0.1,0.2 --replicas 2 --out ${sweep_bad})
 roughcool_cli_test(sweep_phi_not_dsmc 2 "--phi is not an option of --engine dsmc"
                    sweep --engine dsmc --grid mu=0.1,0.2 --phi 0.2 --out ${sweep_bad})
-roughcool_cli_test(sweep_tau_max_zero 2 "--tau-max: tau_max = 0 is out of range"
+roughcool_cli_test(sweep_tau_max_zero 2 "--tau-max: tau-max = 0 is out of range"
                    sweep --engine dsmc --grid mu=0.1,0.2 --tau-max 0 --out ${sweep_bad})
 roughcool_cli_test(sweep_engine_unknown 2 "engine = md is out of range: allowed theory, dsmc or sim"
                    sweep --engine md --grid mu=0.1 --out ${sweep_bad})
