@@ -1,6 +1,7 @@
 #pragma once
 // Options shared by the subcommands, parsed once here into typed, validated structs.
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -94,6 +95,11 @@ void normalize_negative_zero(int argc, char** argv);
 /// own errors ("--bins: histogram_bins = 0 is out of range ..."); unchanged where the command has no such flag.
 std::string message_with_flag(const InvalidParameter& e, const CLI::App* command);
 
+/// Collisions per second of one core as measured (docs/bench/sim.md, docs/bench/dsmc.md): the fall with N is memory
+/// latency. What the cost announced before a run assumes.
+inline double single_core_collision_rate(bool dsmc, std::size_t N) {
+  return dsmc ? (N <= 100000 ? 4e6 : 1e6) : (N <= 100000 ? 1e6 : 3e5);
+}
 /// Rate of the raw-rule Monte Carlo of rates and derive on one core (1e7 pairs in about 2 s).
 inline constexpr double montecarlo_pairs_per_second = 5e6;
 /// Before work expected to take more than a minute, one line on stderr, "COMMAND: WHAT: some 3 min", so that a long

@@ -42,9 +42,8 @@ DsmcResult run_dsmc_cmd(const DsmcArgs& args) {
                                                                     : sim::DirectoryUse::fresh);
   create_output_directory(o.run.dir);
 
-  // Rates measured on one core (docs/bench/dsmc.md): the fall with N is memory latency.
   announce_run_cost("dsmc", sim::estimated_run_collisions(o.p.N, o.run.cost, o.run.tau_max, o.replicas), o.run.cost.model,
-                    o.p.N <= 100000 ? 4e6 : 1e6, o.replicas, o.threads);
+                    single_core_collision_rate(true, o.p.N), o.replicas, o.threads);
   const auto results = sim::run_dsmc_replicas(o.p, o.run, o.replicas, o.threads);
   out_dir.keep();
 

@@ -130,10 +130,9 @@ SimResult run_sim(const SimArgs& args) {
     }
   };
 
-  // Rates measured on one core (docs/bench/sim.md): the fall with N is memory latency.
   if (!o.run.resume)
     announce_run_cost("sim", sim::estimated_run_collisions(o.p.N, o.run.cost, o.run.tau_max, o.replicas, o.p.equilibration),
-                      o.run.cost.model, o.p.N <= 100000 ? 1e6 : 3e5, o.replicas, o.threads);
+                      o.run.cost.model, single_core_collision_rate(false, o.p.N), o.replicas, o.threads);
   ProgressBar bar;
   std::vector<sim::SimRunResult> results;
   // A collapse still writes every row measured before it; the exception is rethrown after the files are written

@@ -104,7 +104,7 @@ SweepResult run_sweep(const SweepArgs& a) {
           a.config.N, compare::cooling_collision_estimate(p.material, a.config.engine == compare::SweepEngine::dsmc ? a.config.R0 : 0.0),
           a.config.tau_max, s.replicas());
     const bool dsmc = a.config.engine == compare::SweepEngine::dsmc;
-    const double rate = dsmc ? (a.config.N <= 100000 ? 4e6 : 1e6) : (a.config.N <= 100000 ? 1e6 : 3e5);
+    const double rate = single_core_collision_rate(dsmc, a.config.N);
     announce_long_work("sweep",
                        fmt::format("about {:.2g} collisions in all (by Eq. (18)), at {:.1g} collisions per second on "
                                    "one core (less with more processes)",
