@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -96,6 +97,19 @@ bool is_number(const std::string& text) {
   return end == text.c_str() + text.size();
 }
 
+// A number a double cannot hold, which strtod would silently turn into 0 or inf: empty if the number is held.
+std::string beyond_double_range(const std::string& text) {
+  errno = 0;
+  const double x = std::strtod(text.c_str(), nullptr);
+  if (errno != ERANGE) return {};
+  if (x == 0.0)
+    return fmt::format("'{}' is too small for a double (nonzero values start at about 4.9e-324): write 0 if zero "
+                       "is meant", text);
+  if (std::isinf(x))
+    return fmt::format("'{}' is too large for a double (at most about 1.8e308): write inf if infinity is meant", text);
+  return {};  // a subnormal value: held, with fewer digits
+}
+
 }  // namespace
 
 CLI::Validator seed_value() {
@@ -140,6 +154,8 @@ void refuse_empty_values(CLI::App& app) {
           [wanted, number](std::string& text) -> std::string {
             if (text.empty()) return "an empty value is not allowed (it is not zero); expected: " + wanted;
             if (number && !is_number(text)) return "'" + text + "' is not a number; expected: " + wanted;
+            if (number)
+              if (std::string e = beyond_double_range(text); !e.empty()) return e + "; expected: " + wanted;
             return std::string();
           },
           ""));

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <thread>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -45,7 +46,8 @@ void add_phase_options(CLI::App& c, PhaseArgs& a) {
   c.add_option("--eps-max", a.eps_max, "largest eps, in [0, 1], > eps-min (--vary eps)")->capture_default_str();
   c.add_flag("--escape", a.escape,
              "also the fast-spinner tail (roughcool tail, docs/tail.md) at points of the rough phase: one row per "
-             "point and mu of the --mu-points grid above its mu2, and mu = inf; about 0.25 s per row");
+             "point and mu of the --mu-points grid above its mu2, and mu = inf; about 0.25 s of processor time per row, "
+             "the rows shared among the cores");
   c.add_option("--N", a.size,
                "sample size for the crossover time of --escape (a typical sample of N spheres), in [1, 1e15]")
       ->capture_default_str();
@@ -81,6 +83,11 @@ TableResult escape_table(const std::vector<FoldPoint>& line, const PhaseArgs& a,
   require_range("N", a.size, 1.0, 1e15, "[1, 1e15]");
   std::vector<double> mus(a.mu_points);
   for (int j = 0; j < a.mu_points; ++j) mus[j] = a.mu_max * (j + 1) / a.mu_points;
+  const std::size_t n = rough_phase_escape_points(line, mus);
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  announce_long_work("phase", fmt::format("--escape: the tail theory at {} points, about 0.25 s of processor time each, "
+                                          "on {}", n, cores == 1 ? std::string("one core") : fmt::format("{} cores", cores)),
+                     0.25 * static_cast<double>(n) / cores);
   const auto points = rough_phase_escape(line, mus, a.size);
   TableResult r{{}, Provenance::for_command("phase")};
   r.table.columns = {x, "mu1", "mu2", "mu", "escapes", "threshold", "escape_fraction", "expected_escapees",

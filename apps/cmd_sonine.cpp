@@ -31,11 +31,17 @@ struct SonineResult {
 
 void add_sonine_options(CLI::App& c, SonineArgs& a) {
   a.material.add_to(c);
+  c.get_option("--q")->description("reduced moment of inertia q = 4I/(m a^2), in [1e-3, 2/3] (below 1e-3 the "
+                                   "quadrature of the moments does not reach its tolerance); 0.4 = homogeneous spheres");
   c.add_option("--rel-tol", a.sonine.rel_tol,
                "relative tolerance of the impact-angle quadrature of the collisional moments, in [1e-14, 1e-2]")
       ->capture_default_str();
   a.grid.add_to(c);
-  c.add_option("--R0", a.r0, "trajectories: R(0)/T(0), in (0, 1e6]; the cumulants start at 0")->capture_default_str();
+  c.get_option("--tau-max")->description("last output time of the log-spaced grid, > tau-min, at most 1e12");
+  c.add_option("--R0", a.r0, "trajectories: R(0)/T(0), in (0, 1e6] (the trajectory is integrated in ln R, so it "
+                             "cannot start from R = 0 as roughcool cool can: take a small R0); default 1 = "
+                             "equipartition; the cumulants start at 0")
+      ->capture_default_str();
   a.output.add_to(c);
   c.footer("Without a time option: the stationary state. With --tau-min, --tau-max, --points or --R0: the "
            "trajectory from T(0) = 1, R(0) = R0 with Gaussian statistics, as CSV tau, T, R, a20, a02, a11.");

@@ -140,7 +140,7 @@ void add_sweep_options(CLI::App& c, SweepArgs& a) {
   CLI::Option* grid =
       c.add_option("--grid", a.grid,
                    "grid axes PARAMETER=LO:HI:N (N evenly spaced values, ends included) or PARAMETER=V1,V2,...; "
-                   "PARAMETER in eps, mu, beta0, q, beta_min; several axes make their product (the first varies "
+                   "PARAMETER in eps, mu, beta0, q, beta_min (or beta-min); several axes make their product (the first varies "
                    "slowest); the other parameters from the material options")
           ->type_name("AXIS ...");
   materials->excludes(grid);

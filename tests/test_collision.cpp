@@ -62,6 +62,9 @@ TEST_CASE("collision: restitution, conservation laws and the energy-loss formula
       CHECK(((p.v1 + p.v2) - (before.v1 + before.v2)).norm() <= 1e-13 * scale);
       CHECK((angular_momentum_about_contact(p, n, mat.q, a) - angular_momentum_about_contact(before, n, mat.q, a))
                 .norm() <= 1e-13 * scale * a);
+      // equal spheres, opposite contact arms and opposite impulses: equal torques, so w1 - w2 is unchanged (why
+      // DSMC needs 3 spheres or more for the spin about the mean to change)
+      CHECK(((p.w1 - p.w2) - (before.w1 - before.w2)).norm() <= 1e-13 * (before.w1 - before.w2).norm() + 1e-13 * scale / a);
       // the energy-loss formula against the kinetic energies
       const double dE = kinetic_energy(p, mat.q, a) - kinetic_energy(before, mat.q, a);
       const double E = kinetic_energy(before, mat.q, a);

@@ -225,6 +225,8 @@ TEST_CASE("bad parameters are rejected") {
   DsmcParams p;
   p.N = 1;
   CHECK_THROWS_AS(Dsmc(p), InvalidParameter);
+  p.N = 2;  // the spin difference of two equal spheres is conserved by their collisions (next test)
+  CHECK_THROWS_WITH(Dsmc(p), Catch::Contains("N = 2") && Catch::Contains(">= 3"));
   p.N = 10;
   p.R0 = -1;
   CHECK_THROWS_AS(Dsmc(p), InvalidParameter);

@@ -89,6 +89,20 @@ TEST_CASE("A materials file: columns in any order, optional q and beta_min, comm
   CHECK(std::isinf(p[1].material.mu));
 }
 
+TEST_CASE("The floor is named beta_min or, as on the command line, beta-min, in a file's header and a grid axis",
+          "[input]") {
+  const auto p = parse_materials("name,eps,mu,beta0,beta-min\nglass,0.9,0.5,0.4,-0.5\n", "m.csv");
+  REQUIRE(p.size() == 1);
+  CHECK(p[0].material.beta_min == -0.5);
+  const auto axis = parse_grid_axis("beta-min=-0.9,-0.5");
+  CHECK(axis.parameter == "beta_min");
+  const auto pts = grid_points({axis}, Material{0.9, 0.5, 0.3, -1, 0.4});
+  REQUIRE(pts.size() == 2);
+  CHECK(pts[1].material.beta_min == -0.5);
+  CHECK_THROWS_WITH(parse_materials("name,eps,mu,beta0,beta_min,beta-min\n", "m.csv"),
+                    Catch::Contains("the column 'beta_min' is repeated"));
+}
+
 TEST_CASE("A malformed materials file is refused naming the line and the column", "[input]") {
   const std::string h = "name,eps,mu,beta0\n";
   CHECK(message_of(h + "a,0.9,0.5,0.5\nb,0.9,abc,0.5\n") == "m.csv: line 3, column mu: 'abc' is not a number");

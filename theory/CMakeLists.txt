@@ -23,6 +23,6 @@ roughcool_add_library(theory
     src/output_file.cpp
     src/shear_instability.cpp
   PUBLIC_LIBS Eigen3::Eigen Boost::headers nlohmann_json::nlohmann_json
-  PRIVATE_LIBS fmt::fmt GSL::gsl roughcool_sundials_cvode
+  PRIVATE_LIBS fmt::fmt GSL::gsl Threads::Threads roughcool_sundials_cvode
   EXTRA_INCLUDE ${CMAKE_CURRENT_BINARY_DIR}/include)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/roughcool/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roughcool)

@@ -68,6 +68,9 @@ bool is_parameter(const std::string& p) {
   return p == "eps" || p == "mu" || p == "beta0" || p == "q" || p == "beta_min";
 }
 
+// The floor is beta_min in the files' columns and --beta-min on the command line: both spellings name it.
+std::string canonical_parameter(std::string p) { return p == "beta-min" ? "beta_min" : p; }
+
 // "x" as it round-trips; non-finite values are written so that strtod reads them back.
 std::string num(double x) { return fmt::format("{}", x); }
 
@@ -87,9 +90,10 @@ std::vector<SweepPoint> parse_materials(std::string_view text, const std::string
     const auto cells = split(line, ',');
     const auto at = [&](const std::string& column) { return fmt::format("{}: line {}, column {}", source, line_no, column); };
     if (columns.empty()) {
-      for (const auto& c : cells) {
+      for (const auto& cell : cells) {
+        const std::string c = canonical_parameter(cell);
         if (c != "name" && !is_parameter(c))
-          throw InputError(fmt::format("{}: unknown column '{}': allowed name, eps, mu, beta0, q, beta_min",
+          throw InputError(fmt::format("{}: unknown column '{}': allowed name, eps, mu, beta0, q, beta_min (or beta-min)",
                                        at(std::to_string(columns.size() + 1)), c));
         if (std::find(columns.begin(), columns.end(), c) != columns.end())
           throw InputError(fmt::format("{}: the column '{}' is repeated", at(std::to_string(columns.size() + 1)), c));
@@ -147,13 +151,13 @@ GridError::GridError(std::string axis, std::string reason)
 GridAxis parse_grid_axis(const std::string& text) {
   const auto bad = [&](const std::string& what) {
     return GridError(text, fmt::format("{}; expected PARAMETER=LO:HI:N or PARAMETER=V1,V2,... with PARAMETER one "
-                                       "of eps, mu, beta0, q, beta_min", what));
+                                       "of eps, mu, beta0, q, beta_min (or beta-min)", what));
   };
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw bad("no '='");
   GridAxis a;
   a.text = text;
-  a.parameter = trim(text.substr(0, eq));
+  a.parameter = canonical_parameter(trim(text.substr(0, eq)));
   if (!is_parameter(a.parameter)) throw bad(fmt::format("unknown parameter '{}'", a.parameter));
   const std::string spec = text.substr(eq + 1);
   if (spec.find(':') != std::string::npos) {

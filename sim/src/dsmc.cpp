@@ -15,7 +15,10 @@
 namespace roughcool::sim {
 
 void validate(const DsmcParams& p) {
-  if (p.N < 2) throw InvalidParameter("N", "an integer >= 2", static_cast<double>(p.N));
+  // Two equal spheres receive equal spin changes in every collision, so with only each other to meet their spin
+  // difference, and with it the rotational temperature about the mean spin, could never change.
+  if (p.N < 3) throw InvalidParameter("N", "an integer >= 3 (with 2 spheres the spin about the mean never changes)",
+                                      static_cast<double>(p.N));
   detail::check_memory("N", p.N, dsmc_bytes_per_particle, 1);
   validate(p.material);
   validate(p.cohesion);
@@ -27,7 +30,7 @@ void validate(const DsmcParams& p) {
   if (!(p.group >= dsmc_min_group && p.group <= dsmc_max_group))
     throw InvalidParameter("group", fmt::format("[{:g}, {:g}] particles", dsmc_min_group, dsmc_max_group), p.group);
   if (p.pairing == DsmcPairing::grouped && p.N > 4294967295u)
-    throw InvalidParameter("N", "[2, 4294967295] with grouped pairing", static_cast<double>(p.N));
+    throw InvalidParameter("N", "[3, 4294967295] with grouped pairing", static_cast<double>(p.N));
   if (!(p.regroup >= dsmc_min_regroup && p.regroup <= dsmc_max_regroup))
     throw InvalidParameter("regroup", fmt::format("[{:g}, {:g}] collisions per particle", dsmc_min_regroup,
                                                   dsmc_max_regroup), p.regroup);

@@ -45,15 +45,19 @@ roughcool_cli_test(cool_conservative_tau_1e300 0 "\n1\\.0000000000000001e\\+300,
 roughcool_cli_test(cool_conservative_tau_1e10 0 "\n10000000000,0\\.4999999999[0-9]*,0\\.4999999999"
                    cool --eps 1 --mu inf --beta0 1 --tau-max 1e10 --points 5)
 # Results a double cannot hold, and inputs beyond the supported range, are refused by name.
-roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\[0, about 9\\.0[0-9]e\\+154\\]: beyond, T\\(tau\\) leaves \\[1e-307, 1e307\\]"
+roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, about 9\\.0[0-9]e\\+154\\]: beyond, T\\(tau\\) leaves \\[1e-307, 1e307\\]"
                    cool --tau-max 1e300)
 roughcool_cli_test(cool_tau_max_below_limit 0 "\n5e\\+154,[0-9.]+e-30[0-9],[0-9.]+e-30[0-9]" cool --tau-max 5e154 --points 3 --mu inf)
-roughcool_cli_test(cool_smooth_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\[0, about 2\\.3[0-9]e\\+155\\]"
+roughcool_cli_test(cool_smooth_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, about 2\\.3[0-9]e\\+155\\]"
                    cool --model smooth --tau-max 1e300)
 roughcool_cli_test(cool_T0_1e-300_underflows_R 2 "--T0: T0 = 1e-300 is out of range: allowed \\[4.94e-203, inf\\) at these output times.*R\\(tau = 0\\.001\\) = exp\\(-[0-9.]+\\)" cool --T0 1e-300)
 roughcool_cli_test(cool_mu_1e-200_underflows_R 2 "--mu: mu = 1e-200 is out of range: allowed 0 or \\[1e-150, inf\\) with R\\(0\\) = 0" cool --mu 1e-200)
 # q below 1e-12 is outside the material's range in every command (ratio, mu1, phase, fig5, fig6 ended in exit 1 with
 # "could not bracket the maximum of F" at q = 1e-150 and below; cool and fig7 blamed "alpha = inf").
+# strtod turns a number beyond the doubles into 0 or inf without a word: "1e-400" was read as eps = 0.
+roughcool_cli_test(cool_eps_1e-400_too_small_not_zero 2 "^roughcool: error: --eps: '1e-400' is too small for a double \\(nonzero values start at about 4\\.9e-324\\): write 0 if zero is meant" cool --eps 1e-400)
+roughcool_cli_test(cool_R0_1e400_too_large_not_inf 2 "--R0: '1e400' is too large for a double \\(at most about 1\\.8e308\\): write inf if infinity is meant" cool --R0 1e400)
+roughcool_cli_test(cool_mu_subnormal_held 2 "--mu: mu = 1e-320 is out of range: allowed 0 or \\[1e-150, inf\\)" cool --mu 1e-320)
 roughcool_cli_test(cool_q_1e-200_refused 2 "--q: q = 1e-200 is out of range: allowed \\[1e-12, 2/3\\]" cool --q 1e-200)
 roughcool_cli_test(cool_R0_1e50_range 2 "R0 = 1e\\+50 is out of range: allowed \\[0, 1e30 T0\\]" cool --R0 1e50)
 roughcool_cli_test(cool_R0_1e30 0 "\n1000000,2\\.6837281385" cool --R0 1e30 --points 5)

@@ -4,6 +4,7 @@
 if(NOT CMAKE_SCRIPT_MODE_FILE)
 # roughcool dsmc: bad input is one line and exit code 2.
 roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_N_2_refused_spin_difference_frozen 2 "--N: N = 2 is out of range: allowed an integer >= 3 \\(with 2 spheres the spin about the mean never changes\\)" dsmc --N 2 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_tau_max_0 2 "tau-max = 0 is out of range" dsmc --tau-max 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_replicas_0 2 "replicas = 0 is out of range" dsmc --replicas 0 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_eps_range 2 "eps = 1.5 is out of range" dsmc --eps 1.5 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)

@@ -46,3 +46,9 @@ roughcool_plot_test(phase_escape 3,1,1,3 phase --escape --points 3 --eps-min 0.2
 add_test(NAME cli_phase_doc_commands
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/doc_console.sh $<TARGET_FILE:roughcool> ${PROJECT_SOURCE_DIR}/docs/phase.md
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The default --escape grid (786 points of the tail theory) takes minutes: it says so first (killed after 5 s).
+add_test(NAME cli_phase_escape_announces_its_cost
+  COMMAND bash -c "timeout -s KILL 5 $<TARGET_FILE:roughcool> phase --escape 2>&1 >/dev/null | head -1"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_phase_escape_announces_its_cost PROPERTIES PASS_REGULAR_EXPRESSION
+  "^phase: --escape: the tail theory at 786 points, about 0\\.25 s of processor time each, on ([0-9]+ cores|one core): some [0-9]+ min")

@@ -129,23 +129,14 @@ if(NOT h4 STREQUAL h5)
   message(FATAL_ERROR "a run shorter than the first grid point, extended with --resume, differs from the straight run")
 endif()
 # Where the run has rows the grid must be the writer's: another --points-per-decade is refused, naming the options.
-execute_process(COMMAND ${EXE} sim ${common_default_ckpt} --tau-max 150 --points-per-decade 3 --out ${WORK}/extended
-                --resume RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 30)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "does not match this time grid.*points-per-decade and tau-first")
-  message(FATAL_ERROR "a resume on another grid: expected exit 2 naming the grid options, got ${rc}: ${err}")
-endif()
+run_refused("a resume on another grid" "does not match this time grid.*points-per-decade and tau-first"
+            ${common_default_ckpt} --tau-max 150 --points-per-decade 3 --out ${WORK}/extended --resume)
 # A resume with another queue or seed says both by name ("queue = 0, not 1"; "a different seed").
-execute_process(COMMAND ${EXE} sim ${common_default_ckpt} --tau-max 150 --queue heap --out ${WORK}/extended --resume
-                RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 30)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "written with queue = calendar, not heap: resume with queue = calendar")
-  message(FATAL_ERROR "a resume with another queue: expected exit 2 naming the queues, got ${rc}: ${err}")
-endif()
+run_refused("a resume with another queue" "written with queue = calendar, not heap: resume with queue = calendar"
+            ${common_default_ckpt} --tau-max 150 --queue heap --out ${WORK}/extended --resume)
 string(REPLACE "--seed;3" "--seed;4" other_seed "${common_default_ckpt}")
-execute_process(COMMAND ${EXE} sim ${other_seed} --tau-max 150 --out ${WORK}/extended --resume
-                RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 30)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "written with seed = 3, not 4: resume with seed = 3")
-  message(FATAL_ERROR "a resume with another seed: expected exit 2 naming the seeds, got ${rc}: ${err}")
-endif()
+run_refused("a resume with another seed" "written with seed = 3, not 4: resume with seed = 3"
+            ${other_seed} --tau-max 150 --out ${WORK}/extended --resume)
 
 # A killed run leaves its rows up to the last checkpoint in timeseries.csv, marked as still running; resumed,
 # it completes. (eps = 0.999 cools slowly: ~8e6 collisions, several seconds; killed by SIGKILL as soon as its file

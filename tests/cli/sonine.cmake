@@ -53,3 +53,6 @@ roughcool_cli_test(sonine_q_1e-4_refused 2 "--q: q = 0.0001 is out of range: all
 roughcool_cli_test(sonine_q_1e-3_runs 0 "a20" sonine --q 1e-3)
 # --tau-max 1e300 was refused naming no option and quoting a point inside the grid (tau = 1412537544622.7554).
 roughcool_cli_test(sonine_tau_max_range 2 "--tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, 1e12\\]" sonine --tau-max 1e300)
+# The help states the ranges the command accepts, not the material's wider ones.
+roughcool_cli_test(sonine_help_states_its_q_range 0 "--q FLOAT=0\\.4 +reduced moment of inertia q = 4I/\\(m a\\^2\\), in \\[1e-3, 2/3\\]" sonine --help)
+roughcool_cli_test(sonine_help_states_tau_max_limit 0 "> tau-min, at most 1e12" sonine --help)

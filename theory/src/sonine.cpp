@@ -389,7 +389,7 @@ SonineTrajectory sonine_trajectory(const Material& m, const SonineStart& start, 
   validate_material(m);
   validate(opt);
   validate(ode);
-  if (!(start.r0 > 0.0 && start.r0 <= 1e6)) throw InvalidParameter("r0", "(0, 1e6]", start.r0);
+  if (!(start.r0 > 0.0 && start.r0 <= 1e6)) throw InvalidParameter("r0", "(0, 1e6] (integrated in ln R: start from a small R0, not 0)", start.r0);
   for (double c : {start.a.a20, start.a.a02, start.a.a11})
     if (!(std::abs(c) <= sonine_cumulant_bound)) throw InvalidParameter("initial cumulant", "[-1, 1]", c);
   if (taus.empty()) throw InvalidParameter("tau", "at least one output time", "none");

@@ -4,6 +4,9 @@
 #include <gsl/gsl_sf_bessel.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <thread>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/interpolators/cardinal_cubic_b_spline.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -393,13 +396,9 @@ TailTheory tail_theory(const Material& m, const TailOptions& opt) {
   return t;
 }
 
-std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
-                                            double size) {
-  if (!(size >= 1.0 && size <= 1e15)) throw InvalidParameter("N", "[1, 1e15] (sample size)", size);
-  for (double x : mu)
-    if (!(x > 0.0 && x < infinity)) throw InvalidParameter("mu", "(0, inf) (friction values of the rough phase)", x);
-  TailOptions opt;
-  opt.sizes = {size};
+namespace {
+// The (point, mu) pairs of rough_phase_escape, in its output order, tail still to compute.
+std::vector<EscapePoint> escape_points_to_compute(const std::vector<FoldPoint>& line, const std::vector<double>& mu) {
   std::vector<EscapePoint> out;
   for (const FoldPoint& p : line) {
     std::vector<double> here;
@@ -409,12 +408,50 @@ std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, 
     for (double x : here) {
       EscapePoint e;
       e.eps = p.eps, e.beta0 = p.beta0, e.q = p.q, e.mu1 = p.mu1, e.mu2 = p.mu2, e.mu = x;
-      Material m;
-      m.eps = p.eps, m.beta0 = p.beta0, m.q = p.q, m.mu = x;
-      e.tail = tail_theory(m, opt);
       out.push_back(std::move(e));
     }
   }
+  return out;
+}
+}  // namespace
+
+std::size_t rough_phase_escape_points(const std::vector<FoldPoint>& line, const std::vector<double>& mu) {
+  return escape_points_to_compute(line, mu).size();
+}
+
+std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
+                                            double size, unsigned threads) {
+  if (!(size >= 1.0 && size <= 1e15)) throw InvalidParameter("N", "[1, 1e15] (sample size)", size);
+  for (double x : mu)
+    if (!(x > 0.0 && x < infinity)) throw InvalidParameter("mu", "(0, inf) (friction values of the rough phase)", x);
+  TailOptions opt;
+  opt.sizes = {size};
+  std::vector<EscapePoint> out = escape_points_to_compute(line, mu);
+  // Each point is independent and tail_theory keeps no shared state: the threads take the next point in turn and
+  // the first error (in output order) is rethrown after all have stopped.
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(out.size());
+  auto work = [&] {
+    for (std::size_t i; (i = next++) < out.size();) {
+      try {
+        Material m;
+        m.eps = out[i].eps, m.beta0 = out[i].beta0, m.q = out[i].q, m.mu = out[i].mu;
+        out[i].tail = tail_theory(m, opt);
+      } catch (...) {
+        errors[i] = std::current_exception();
+        next = out.size();
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(threads ? threads : std::thread::hardware_concurrency(),
+                                                     static_cast<unsigned>(std::max<std::size_t>(out.size(), 1))));
+  {
+    std::vector<std::jthread> pool;
+    for (unsigned k = 1; k < n; ++k) pool.emplace_back(work);
+    work();
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
   return out;
 }
 

@@ -94,9 +94,13 @@ struct EscapePoint {
 
 /// For each point of `line` and each value of `mu` above its mu2 (then mu = inf), tail_theory of that material
 /// (beta_min = -1: the phase lines are those of Eq. (23), which has no floor) with the one sample size `size`.
-/// Costs about 0.25 s of one core per point. Throws InvalidParameter: size outside [1, 1e15], a mu not in (0, inf).
+/// Costs about 0.25 s of one core per point; the points are shared among `threads` threads (0: one per core).
+/// Throws InvalidParameter: size outside [1, 1e15], a mu not in (0, inf).
 std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
-                                            double size);
+                                            double size, unsigned threads = 0);
+
+/// The number of points rough_phase_escape evaluates for `line` and `mu` (to announce its cost before).
+std::size_t rough_phase_escape_points(const std::vector<FoldPoint>& line, const std::vector<double>& mu);
 
 namespace detail {
 /// tagged_spin_rates at T = 1, bath ratio k = R/T, spin s, without validation (what tail_theory calls).
