@@ -415,8 +415,10 @@ constexpr const char* cool_doc = R"(Cooling curve T(tau), R(tau) of the homogene
 Starts from T0 = T(0) (> 0) and R0 = R(0) (in [0, 1e30 T0]), in units of T_tr(0); tau = nu sqrt(T_tr(0)) t.
 Output times: tau (increasing, >= 0), or the log-spaced grid tau_min .. tau_max with points values (default
 1e-3 .. 1e6, 61 points), not both. method: 'gsl-rk8pd' (default), 'cvode-bdf', 'cvode-adams', 'gsl-msbdf', 'rk4'
-(fixed step rk4_step in ln tau). rtol: requested relative accuracy of T and R; atol: per-step tolerance on ln T and
-ln(R/T), 0 = derived from rtol. model: 'full' (Eq. 18), 'small-mu' (Eqs. 20-21), 'smooth' (Haff's law, R
+(fixed step rk4_step in ln tau). rtol: requested relative accuracy of T and R, at most 0.5 and at least the
+method's floor, below which its measured error no longer follows rtol: 1e-13 for gsl-rk8pd, 1e-12 for cvode-adams,
+1e-11 for gsl-msbdf, 2e-11 for cvode-bdf (a tighter rtol raises ValueError); not used by rk4. atol: per-step
+tolerance on ln T and ln(R/T), 0 = derived from rtol. model: 'full' (Eq. 18), 'small-mu' (Eqs. 20-21), 'smooth' (Haff's law, R
 constant), 'auto' (the cheapest whose a-priori error bound meets rtol).
 
 Returns a dict like `roughcool cool --json`: arrays tau, T, R, R_over_T; model (the one used),

@@ -92,6 +92,8 @@ def test_same_numbers_as_the_command_line(cli):
     (dict(method="euler"), "method = euler is out of range: allowed cvode-bdf, cvode-adams, gsl-rk8pd"),
     (dict(model="fast"), "model = fast is out of range: allowed full, small-mu, smooth or auto"),
     (dict(rtol=0.0), "rtol = 0 is out of range"),
+    (dict(method="cvode-bdf", rtol=1e-12), "rtol = 1e-12 is out of range: allowed [2e-11, 0.5] with method cvode-bdf"),
+    (dict(rtol=1e-14), "rtol = 1e-14 is out of range: allowed [1e-13, 0.5] with method gsl-rk8pd"),
     (dict(tau=[1.0, 0.5]), "tau"),
     (dict(tau=[1.0], tau_max=5.0), "tau and tau_max are two ways of giving the output times: give one"),
     (dict(tau_min=10.0, tau_max=1.0), "tau_max = 1 is out of range"),
