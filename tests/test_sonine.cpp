@@ -142,6 +142,26 @@ TEST_CASE("smooth spheres (mu = 0): a20 is the van Noije-Ernst value and the spi
   }
 }
 
+// Santos, Kremer & dos Santos (2011), abstract: in the homogeneous cooling state "the cumulant directly related to the
+// translational velocity differs in the quasi-smooth limit from that of pure smooth spheres" (the limit beta -> -1 at
+// constant beta is singular). Here a20 at 1 + beta0 = 0.1, 0.01, 0.001: the steps shrink, and the limit, extrapolated
+// as linear in 1 + beta0 (the rest after 0.001 is a ninth of the last step), is not van Noije & Ernst's value.
+TEST_CASE("mu = inf, quasi-smooth limit: a20 tends to a value other than the smooth spheres' (SKdS 2011)") {
+  for (double e : {0.5, 0.9}) {
+    const SonineStationary c = sonine_stationary(material(e, infinity, -0.9));
+    const SonineStationary a = sonine_stationary(material(e, infinity, -0.99));
+    const SonineStationary b = sonine_stationary(material(e, infinity, -0.999));
+    REQUIRE(c.a20);
+    REQUIRE(a.a20);
+    REQUIRE(b.a20);
+    const double smooth = van_noije_ernst_a2(e);
+    const double limit = *b.a20 + (*b.a20 - *a.a20) / 9.0;
+    CAPTURE(e, *c.a20, *a.a20, *b.a20, limit, smooth);
+    CHECK(std::abs(*b.a20 - *a.a20) < std::abs(*a.a20 - *c.a20));
+    CHECK(std::abs(limit - smooth) > 0.01);
+  }
+}
+
 TEST_CASE("elastic perfectly rough spheres reach equipartition with Gaussian statistics") {
   const SonineStationary st = sonine_stationary(material(1.0, infinity, 1.0));
   REQUIRE(st.theta);
