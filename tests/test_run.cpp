@@ -55,6 +55,35 @@ TEST_CASE("run: a run resumed from its checkpoint is bit-identical to an uninter
   CHECK(straight.collisions == second.collisions);
 }
 
+TEST_CASE("run: a run stopped during the equilibration resumes there, bit-identical to an uninterrupted one") {
+  const Params p = small();  // 30 collisions per particle of equilibration, a synchronisation point every 5
+  RunOptions o;
+  o.tau_max = 50;
+  o.checkpoint_seconds = 0;
+  o.dir = fresh_dir("equilibration_straight").string();
+  const SimRunResult straight = run(p, o);
+
+  RunOptions a = o;
+  a.dir = fresh_dir("equilibration_stopped").string();
+  struct Stopped {};
+  int written = 0;
+  a.on_checkpoint = [&](const Params&, const std::vector<Row>& rows) {
+    CHECK(rows.empty());  // no row before the switch
+    if (++written == 2) throw Stopped{};
+  };
+  CHECK_THROWS_AS(run(p, a), Stopped);
+  REQUIRE(written == 2);
+  REQUIRE(fs::exists(fs::path(a.dir) / "checkpoint.bin"));
+  RunOptions b = o;
+  b.dir = a.dir;
+  b.resume = true;
+  const SimRunResult resumed = run(p, b);
+  CHECK(resumed.resumed);
+  CHECK(resumed.resumed_from_tau == 0.0);
+  CHECK(same_rows(straight.rows, resumed.rows));
+  CHECK(straight.collisions == resumed.collisions);
+}
+
 TEST_CASE("run: on_checkpoint gets the rows so far, each time a prefix of the final series") {
   const Params p = small();
   RunOptions o;

@@ -83,11 +83,13 @@ void Engine::switch_material() {
   T_tr_epoch_ = temperature_tr_sim();
 }
 
-void Engine::equilibrate() {
+void Engine::equilibrate(const std::function<void()>& at_sync) {
   const std::uint64_t target =
       static_cast<std::uint64_t>(std::llround(0.5 * p_.equilibration * static_cast<double>(s_.N)));
   while (collisions_ < target) {
-    if (advance(inf, target - collisions_) == Simulation::Stop::time) break;  // no more events (cannot happen)
+    const Simulation::Stop stop = advance(inf, target - collisions_);
+    if (stop == Simulation::Stop::time) break;  // no more events (cannot happen)
+    if (stop == Simulation::Stop::epoch && at_sync) at_sync();
   }
   switch_material();
 }

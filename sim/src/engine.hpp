@@ -16,6 +16,7 @@
 //    everything after a synchronisation point is a function of the state saved there, which is what makes
 //    resumed runs bit-identical.
 // No virtual call on the event path: every component is a concrete class whose hot functions are inline here.
+#include <functional>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -83,7 +84,7 @@ class Engine {
       }
     }
   }
-  void equilibrate();
+  void equilibrate(const std::function<void()>& at_sync);
   void switch_material();
 
   // ---------------------------------------------------------------- observation

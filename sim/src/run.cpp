@@ -142,17 +142,20 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
   if (opts.resume) {
     if (ckpt.empty()) throw InputError("resuming needs an output directory holding checkpoint.bin");
     simo.emplace(decode_checkpoint(ckpt, params, opts, rows));
-    if (simo->tau() > opts.tau_max)
-      throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", simo->tau()), opts.tau_max);
-    first_stop = detail::resume_stop(detail::stop_points(opts), simo->tau(), rows, ckpt);
+    // A checkpoint written during the equilibration resumes it (it has no tau and no rows yet).
+    if (simo->switched()) {
+      if (simo->tau() > opts.tau_max)
+        throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", simo->tau()), opts.tau_max);
+      first_stop = detail::resume_stop(detail::stop_points(opts), simo->tau(), rows, ckpt);
+    } else if (!rows.empty()) {
+      throw InputError(fmt::format("checkpoint '{}' is corrupt (rows before the switch)", ckpt));
+    }
     res.resumed = true;
-    res.resumed_from_tau = simo->tau();
+    res.resumed_from_tau = simo->switched() ? simo->tau() : 0.0;
   } else {
     simo.emplace(params);
-    simo->equilibrate();
   }
   Simulation& sim = *simo;
-  if (opts.check) check_or_throw(sim);
 
   detail::CheckpointPlan plan;
   plan.path = ckpt;
@@ -163,12 +166,19 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
     checkpoint_header(payload, params, opts, next_stop, r);
   };
   if (opts.on_checkpoint) plan.written = [&](const std::vector<Row>& r) { opts.on_checkpoint(params, r); };
+  const detail::CheckpointPlan* checkpoints = opts.checkpoints && !ckpt.empty() ? &plan : nullptr;
+  if (!sim.switched()) {
+    // Checkpointed as the cooling is, so that a run stopped during a long equilibration resumes there.
+    detail::Checkpointer equilibration(checkpoints);
+    sim.equilibrate([&] { equilibration.offer(0, rows, [&sim](std::string& out) { sim.save_state(out); }); });
+  }
+  if (opts.check) check_or_throw(sim);
   const auto on_sync = [&opts](const Simulation& s) {
     if (opts.check) check_or_throw(s);
   };
   static_cast<RunResult&>(res) =
       run_protocol(sim, opts, run_provenance(params, opts).lines(), first_stop, std::move(rows), on_sync, progress,
-                   opts.checkpoints && !ckpt.empty() ? &plan : nullptr);
+                   checkpoints);
   res.tc_elastic = sim.tc_elastic_collisions();
   if (res.stopped_by == RunResult::StoppedBy::collapse) {
     const std::string message = res.stop_message;
@@ -197,7 +207,7 @@ std::vector<SimRunResult> run_replicas(const Params& params, const RunOptions& o
       const std::filesystem::path dir = std::filesystem::path(opts.dir) / fmt::format("replica_{:03d}", k);
       std::vector<Row> rows;
       const Simulation s = decode_checkpoint((dir / "checkpoint.bin").string(), replica_params(k), opts, rows);
-      if (s.tau() > opts.tau_max)
+      if (s.switched() && s.tau() > opts.tau_max)
         throw InvalidParameter("tau-max", fmt::format("> {} (the checkpoint's tau)", s.tau()), opts.tau_max);
     }
   detail::ReplicaProgress replica_progress(replicas, progress);

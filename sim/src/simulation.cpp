@@ -83,7 +83,7 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 const Params& Simulation::params() const { return e_->params(); }
-void Simulation::equilibrate() { e_->equilibrate(); }
+void Simulation::equilibrate(const std::function<void()>& at_sync) { e_->equilibrate(at_sync); }
 void Simulation::switch_material() { e_->switch_material(); }
 bool Simulation::switched() const { return e_->switched(); }
 Simulation::Stop Simulation::advance(double tau_stop, std::uint64_t max_collisions) {

@@ -8,6 +8,7 @@
 // material; before the switch, the Maxwellian start at T_tr = 1. The engine stores *scaled* velocities
 // v_sim = S v_phys (S = cumulative rescaling factor, grows as the gas cools) so that the numbers stay O(1) over any
 // number of decades of cooling; times in the engine are scaled accordingly (t_phys = S t_sim).
+#include <functional>
 #include <cstdint>
 #include <iosfwd>
 #include <limits>
@@ -132,8 +133,10 @@ class Simulation {
 
   const Params& params() const;
 
-  /// Runs equilibration (params().equilibration collisions per particle, elastic smooth) then switch_material().
-  void equilibrate();
+  /// Runs (or, for a state saved during it, continues) the equilibration, params().equilibration collisions per
+  /// particle as elastic smooth spheres, then switch_material(). `at_sync` is called at each synchronisation point
+  /// on the way, where save_state() is valid (to checkpoint it).
+  void equilibrate(const std::function<void()>& at_sync = {});
   /// Synchronises, rescales velocities to T_tr = 1 (this defines T_tr(0) and the physical units), resets tau and
   /// the collision count to 0 and activates the target material.
   void switch_material();
