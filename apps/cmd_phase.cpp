@@ -95,14 +95,7 @@ TableResult escape_table(const std::vector<FoldPoint>& line, const PhaseArgs& a,
                             s && s->crossover_tau ? *s->crossover_tau : inf, t.crossover_tau.value_or(inf),
                             e.intermediate_asymptote() ? 1.0 : 0.0});
   }
-  r.meta.set("N", a.size).set("mu_max", a.mu_max).set("mu_points", a.mu_points)
-      .set("escape_model", "one tagged sphere in a Gaussian HCS bath, Walton rule, no floor (docs/tail.md); "
-                           "escapes: a spin above the threshold grows against the bulk's for ever")
-      .set("escape_method", "roughcool tail at each point: threshold by TOMS 748, crossover from the typical "
-                            "order statistics of a sample of N (crossover_tau_N) and of an infinite sample")
-      .set("missing_value", "escapes -1 = undefined (the bulk does not cool); threshold inf = no escape; "
-                            "crossover_tau inf = no crossover (no escapee in a typical sample of N, or no escape); "
-                            "intermediate_asymptote 1 = a typical sample of N overtakes its bulk at crossover_tau_N");
+  set_escape_provenance(r.meta, a.size, a.mu_max, a.mu_points);
   return r;
 }
 

@@ -41,13 +41,6 @@ void add_sonine_options(CLI::App& c, SonineArgs& a) {
            "trajectory from T(0) = 1, R(0) = R0 with Gaussian statistics, as CSV tau, T, R, a20, a02, a11.");
 }
 
-constexpr const char* model_text =
-    "first Sonine approximation (cumulants a20, a02, a11) of the homogeneous Boltzmann-Enskog equation, Walton rule "
-    "(docs/sonine.md)";
-constexpr const char* method_text =
-    "collisional moments: polynomial algebra done symbolically, impact-angle integrals of eta by adaptive "
-    "Gauss-Legendre between the kinks of eta";
-
 SonineResult run_sonine(const SonineArgs& a) {
   SonineResult r;
   const Material m = a.material.get();
@@ -68,27 +61,11 @@ SonineResult run_sonine(const SonineArgs& a) {
     }();
     r.table.table.columns = {"tau", "T", "R", "a20", "a02", "a11"};
     for (const auto& p : tr.points) r.table.table.rows.push_back({p.tau, p.T, p.R, p.a.a20, p.a.a02, p.a.a11});
-    r.table.meta = Provenance::for_command("sonine");
-    r.table.meta.material(m)
-        .set("model", std::string(model_text) + "; products of cumulants kept as the moment algebra gives them")
-        .set("method", std::string(method_text) + "; ODE: CVODE BDF, rtol 1e-10")
-        .set("rel_tol", a.sonine.rel_tol)
-        .set("T0", 1.0)
-        .set("R0", a.r0)
-        .set("closure", tr.breakdown_tau ? nlohmann::ordered_json(tr.reason) : nlohmann::ordered_json("holds"))
-        .set("breakdown_tau", tr.breakdown_tau ? json_number(*tr.breakdown_tau) : nlohmann::ordered_json())
-        .set("seed", nullptr);
+    r.table.meta = sonine_provenance(m, a.sonine, s, tr);
     return r;
   }
   r.stationary = sonine_stationary(m, a.sonine);
-  r.meta = Provenance::for_command("sonine");
-  r.meta.material(m)
-      .set("model", std::string(model_text) + "; stationary state with all products of cumulants dropped")
-      .set("method", std::string(method_text) + "; theta by TOMS 748 on a log grid of R/T")
-      .set("rel_tol", a.sonine.rel_tol)
-      .set("quadrature_error", r.stationary.rel_error)
-      .set("evaluations", r.stationary.evaluations)
-      .set("seed", nullptr);
+  r.meta = sonine_provenance(m, a.sonine, r.stationary);
   return r;
 }
 
@@ -98,20 +75,8 @@ void write_sonine(const SonineResult& r, const SonineArgs& a) {
     return;
   }
   const SonineStationary& s = r.stationary;
-  nlohmann::ordered_json j;
-  j["theta"] = optional_json(s.theta);
-  j["a20"] = optional_json(s.a20);
-  j["a02"] = optional_json(s.a02);
-  j["a11"] = optional_json(s.a11);
-  j["reason"] = reason_json(s.reason);
-  j["closure_breaks"] = s.closure_breaks;
-  j["closure_reason"] = reason_json(s.closure_reason);
-  j["gaussian_theta"] = optional_json(s.gaussian_theta);
-  j["unstable_theta"] = optional_json(s.unstable_theta);
-  j["cooling_rate"] = optional_json(s.cooling_rate);
-  j["growth_rate"] = optional_json(s.growth_rate);
   if (a.output.json) {
-    const std::string text = json_text(r.meta, j);
+    const std::string text = json_text(r.meta, sonine_json(s));
     write_output(a.output.out_file, text);
     return;
   }

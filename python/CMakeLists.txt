@@ -36,7 +36,8 @@ pybind11_add_module(roughcool_python MODULE NO_EXTRAS
   src/module.cpp
   src/bind_theory.cpp
   src/bind_sim.cpp
-  src/bind_tail.cpp)
+  src/bind_tail.cpp
+  src/bind_sonine.cpp)
 target_link_libraries(roughcool_python PRIVATE roughcool::theory roughcool::sim roughcool::compare fmt::fmt)
 target_compile_options(roughcool_python PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 set_target_properties(roughcool_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${roughcool_python_dir})

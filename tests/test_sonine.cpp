@@ -5,6 +5,7 @@
 // constant-beta values could and could not be checked.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "roughcool/theory/asymptotic.hpp"
@@ -276,4 +277,38 @@ TEST_CASE("the quadrature meets its tolerance: a loose tolerance agrees with a t
           CHECK(std::abs(a.J[k][j] - b.J[k][j]) <= 1e-5 * scale);
         }
     }
+}
+
+TEST_CASE("the JSON fields and the provenance of a result say what exists and what produced it") {
+  // mu = 0: a20 exists, the spin quantities do not (null, with the reason); the fields in their documented order.
+  const Material smooth = material(0.9, 0.0, 0.5);
+  const SonineStationary st = sonine_stationary(smooth);
+  const nlohmann::ordered_json j = sonine_json(st);
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  CHECK(keys == std::vector<std::string>{"theta", "a20", "a02", "a11", "reason", "closure_breaks", "closure_reason",
+                                         "gaussian_theta", "unstable_theta", "cooling_rate", "growth_rate"});
+  CHECK(j["theta"].is_null());
+  CHECK(j["a02"].is_null());
+  CHECK(j["a20"].get<double>() == *st.a20);
+  CHECK(j["reason"].get<std::string>() == st.reason);
+  CHECK(j["closure_reason"].is_null());
+  const nlohmann::ordered_json p = sonine_provenance(smooth, SonineOptions{}, st).fields();
+  CHECK(p["command"] == "sonine");
+  CHECK(p["mu"] == 0.0);
+  CHECK(p["rel_tol"] == SonineOptions{}.rel_tol);
+  CHECK(p["evaluations"] == st.evaluations);
+  CHECK(p["seed"].is_null());
+  // A trajectory that breaks says so in its provenance, one that holds says "holds".
+  const Material near_fold = material(0.9, 0.12, 0.5);
+  const std::vector<double> taus{1.0, 1e2, 1e4};
+  const SonineTrajectory broken = sonine_trajectory(near_fold, SonineStart{}, taus);
+  REQUIRE(broken.breakdown_tau);
+  const nlohmann::ordered_json pb = sonine_provenance(near_fold, SonineOptions{}, SonineStart{}, broken).fields();
+  CHECK(pb["closure"] == broken.reason);
+  CHECK(pb["breakdown_tau"] == *broken.breakdown_tau);
+  const SonineTrajectory held = sonine_trajectory(material(0.9, 0.5, 0.5), SonineStart{}, taus);
+  CHECK(closure_text(held) == "holds");
+  CHECK(sonine_provenance(material(0.9, 0.5, 0.5), SonineOptions{}, SonineStart{}, held).fields()["breakdown_tau"]
+            .is_null());
 }

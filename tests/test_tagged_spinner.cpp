@@ -363,3 +363,14 @@ TEST_CASE("tail_theory and tagged_spin_rates refuse bad input naming the paramet
   o.spins = {std::nan("")};
   CHECK_THROWS_WITH(tail_theory(make(0.9, 0.5, 0.5), o), Catch::Contains("spin"));
 }
+
+TEST_CASE("the provenance of an escape table records the grid, the sample size and how missing values are written") {
+  Provenance p = Provenance::for_command("phase");
+  set_escape_provenance(p, 1e7, 0.6, 3);
+  const auto& f = p.fields();
+  CHECK(f["N"] == 1e7);
+  CHECK(f["mu_max"] == 0.6);
+  CHECK(f["mu_points"] == 3);
+  CHECK(f["escape_model"].get<std::string>().find("tagged sphere") != std::string::npos);
+  CHECK(f["missing_value"].get<std::string>().find("threshold inf = no escape") != std::string::npos);
+}

@@ -7,8 +7,8 @@ frequency nu). Material keywords of every function: eps (normal restitution, [0,
 (-1, 1]), q (reduced moment of inertia 4I/(m a^2), (0, 2/3]) and beta_min (floor on the tangential restitution,
 [-1, beta0]; -1 = none). Bad input raises ValueError naming the keyword and its allowed range.
 """
-from ._core import (__version__, analyze, cool, dsmc, mu1, phase, rates, ratio, read_snapshot, sim, tagged_spin_rates,
-                    tail)
+from ._core import (__version__, analyze, cool, dsmc, mu1, phase, rates, ratio, read_snapshot, sim, sonine,
+                    sonine_trajectory, tagged_spin_rates, tail)
 
 __all__ = ["__version__", "analyze", "cool", "dsmc", "mu1", "phase", "rates", "ratio", "read_snapshot", "sim",
-           "tagged_spin_rates", "tail"]
+           "sonine", "sonine_trajectory", "tagged_spin_rates", "tail"]

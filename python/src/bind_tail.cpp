@@ -12,9 +12,6 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-py::object optional(const std::optional<double>& x) { return x ? py::object(py::float_(*x)) : py::object(py::none()); }
-py::object reason(const std::string& s) { return s.empty() ? py::object(py::none()) : py::object(py::str(s)); }
-
 py::dict tail_py(double eps, double mu, double beta0, double q, double beta_min, const py::object& n_in,
                  const py::object& spin_in) {
   const Material m = material(eps, mu, beta0, q, beta_min);

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <optional>
 #include <thread>
 
@@ -16,6 +17,7 @@
 #include "roughcool/theory/hcs_quadrature.hpp"
 #include "roughcool/theory/hcs_rates.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
+#include "roughcool/theory/tagged_spinner.hpp"
 
 namespace roughcool::python {
 namespace {
@@ -145,10 +147,6 @@ py::dict rates(const py::object& T_in, const py::object& R_in, double eps, doubl
   return d;
 }
 
-// The output times of `roughcool cool` without --tau: log-spaced from 1e-3 to 1e6, 61 points.
-constexpr double default_tau_min = 1e-3, default_tau_max = 1e6;
-constexpr int default_points = 61;
-
 struct CoolCall {
   Material m;
   double T0 = 1, R0 = 0;
@@ -169,22 +167,7 @@ CoolCall cool_call(double eps, double mu, double beta0, double q, double beta_mi
   c.o.rtol = rtol;
   c.o.atol = atol;
   c.o.rk4_step = rk4_step;
-  if (!tau.is_none()) {
-    // The explicit times and the grid are two ways of giving the same thing: both at once is refused.
-    const std::pair<const char*, const py::object*> grid[] = {{"tau_min", &tau_min}, {"tau_max", &tau_max},
-                                                              {"points", &points}};
-    for (const auto& [name, value] : grid)
-      if (!value->is_none())
-        throw InputError(fmt::format("tau and {} are two ways of giving the output times: give one", name));
-    c.tau = to_vector(tau);
-  } else {
-    const double lo = tau_min.is_none() ? default_tau_min : tau_min.cast<double>();
-    const double hi = tau_max.is_none() ? default_tau_max : tau_max.cast<double>();
-    const int n = points.is_none()
-                      ? default_points
-                      : static_cast<int>(count_arg("points", points, 2, static_cast<double>(max_output_times)));
-    c.tau = log_spaced(lo, hi, n);
-  }
+  c.tau = output_times(tau, tau_min, tau_max, points);
   return c;
 }
 
@@ -338,7 +321,55 @@ std::vector<FoldPoint> line(ContinuationParameter vary, double fixed, const std:
   return in_eps ? phase_line(fixed, values, q) : phase_line_beta0(fixed, values, q);
 }
 
-py::dict phase_py(const py::object& eps_in, const py::object& beta0_in, double q) {
+// The columns of `roughcool phase --escape` over a line: one row per point and friction value of its rough phase.
+py::dict escape_columns(const std::vector<FoldPoint>& line, bool in_eps, double size, double mu_max, int mu_points,
+                        Provenance& meta) {
+  if (!(mu_max > 0.0 && mu_max <= 1e6)) throw InvalidParameter("mu_max", "(0, 1e6]", mu_max);
+  std::vector<double> mus(static_cast<std::size_t>(mu_points));
+  for (int j = 0; j < mu_points; ++j) mus[static_cast<std::size_t>(j)] = mu_max * (j + 1) / mu_points;
+  const std::vector<EscapePoint> pts = [&] {
+    py::gil_scoped_release release;
+    return rough_phase_escape(line, mus, size);
+  }();
+  const auto n = static_cast<py::ssize_t>(pts.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  py::array_t<double> x(n), m1(n), m2(n), mu(n), threshold(n), fraction(n), expected(n), tau_n(n), tau_inf(n);
+  py::array_t<int> escapes(n);
+  py::array_t<bool> band(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const EscapePoint& e = pts[static_cast<std::size_t>(i)];
+    const TailTheory& t = e.tail;
+    const SampleCrossover* s = t.samples.empty() ? nullptr : &t.samples.front();
+    x.mutable_data()[i] = in_eps ? e.eps : e.beta0;
+    m1.mutable_data()[i] = e.mu1, m2.mutable_data()[i] = e.mu2, mu.mutable_data()[i] = e.mu;
+    escapes.mutable_data()[i] = t.escapes ? (*t.escapes ? 1 : 0) : -1;
+    threshold.mutable_data()[i] = t.threshold.value_or(inf);
+    fraction.mutable_data()[i] = t.escape_fraction;
+    expected.mutable_data()[i] = s ? s->expected_escapees : 0.0;
+    tau_n.mutable_data()[i] = s && s->crossover_tau ? *s->crossover_tau : inf;
+    tau_inf.mutable_data()[i] = t.crossover_tau.value_or(inf);
+    band.mutable_data()[i] = e.intermediate_asymptote();
+  }
+  set_escape_provenance(meta, size, mu_max, mu_points);
+  py::dict d;
+  d[in_eps ? "eps" : "beta0"] = x;
+  d["mu1"] = m1, d["mu2"] = m2, d["mu"] = mu, d["escapes"] = escapes, d["threshold"] = threshold;
+  d["escape_fraction"] = fraction, d["expected_escapees"] = expected, d["crossover_tau_N"] = tau_n;
+  d["crossover_tau_infinite"] = tau_inf, d["intermediate_asymptote"] = band;
+  return d;
+}
+
+py::dict phase_py(const py::object& eps_in, const py::object& beta0_in, double q, bool escape, const py::object& N_in,
+                  const py::object& mu_max_in, const py::object& mu_points_in) {
+  // The sample size and the friction grid belong to escape=True (as --N, --mu-max, --mu-points to --escape).
+  const std::pair<const char*, const py::object*> escape_only[] = {{"N", &N_in}, {"mu_max", &mu_max_in},
+                                                                   {"mu_points", &mu_points_in}};
+  if (!escape)
+    for (const auto& [name, value] : escape_only)
+      if (!value->is_none()) throw InputError(fmt::format("phase: {} is used with escape=True only", name));
+  const double size = N_in.is_none() ? 1e6 : N_in.cast<double>();
+  const double mu_max = mu_max_in.is_none() ? 1.2 : mu_max_in.cast<double>();
+  const int mu_points = mu_points_in.is_none() ? 12 : static_cast<int>(count_arg("mu_points", mu_points_in, 1, 1000));
   const py::module_ np = py::module_::import("numpy");
   // No eps: the line of `roughcool phase`, 101 values from 0 to 1.
   const Array eps = Array::ensure(eps_in.is_none() ? np.attr("linspace")(0.0, 1.0, 101)
@@ -357,7 +388,20 @@ py::dict phase_py(const py::object& eps_in, const py::object& beta0_in, double q
       .set("tolerance", FoldOptions{}.rel_tol)
       .set("note", "at eps = 1 mu1 = mu2 = 0 (the fold has moved to x = inf)");
   py::dict d;
-  if (eps.ndim() == 1 && beta0.ndim() == 1) {
+  if (escape) {
+    if (eps.ndim() == 1 && beta0.ndim() == 1)
+      throw InputError("phase: escape=True takes a line (eps or beta0 an array, the other a number), not a grid");
+    const bool in_eps = eps.ndim() == 1;
+    const std::vector<FoldPoint> l = [&] {
+      py::gil_scoped_release release;
+      return in_eps ? line(ContinuationParameter::eps, b[0], e, q) : line(ContinuationParameter::beta0, e[0], b, q);
+    }();
+    if (in_eps)
+      meta.set("beta0", b[0]);
+    else
+      meta.set("eps", e[0]);
+    d = escape_columns(l, in_eps, size, mu_max, mu_points, meta);
+  } else if (eps.ndim() == 1 && beta0.ndim() == 1) {
     // mu1[i, j] at beta0[i], eps[j]: one continuation in eps per beta0.
     py::array_t<double> mu1({static_cast<py::ssize_t>(b.size()), static_cast<py::ssize_t>(e.size())});
     std::vector<double> m2(e.size());
@@ -441,7 +485,16 @@ constexpr const char* phase_doc = R"(Phase diagram: mu1 and mu2 along a line or 
 eps an array and beta0 a number: the line mu1(eps) at fixed beta0 (Fig. 4; eps omitted: 101 values from 0 to 1).
 eps a number and beta0 an array: mu1(beta0) at fixed eps. Both arrays: mu1[i, j] at beta0[i], eps[j] and
 mu2[j]. Values strictly increasing. mu < mu1: smooth phase; mu1 < mu < mu2: intermediate; mu > mu2: rough.
-Returns a dict with the columns of `roughcool phase`: eps and/or beta0, mu1, mu2 (arrays), and provenance.)";
+Returns a dict with the columns of `roughcool phase`: eps and/or beta0, mu1, mu2 (arrays), and provenance.
+
+escape=True (a line only; `roughcool phase --escape`, docs/phase.md): the fast-spinner tail theory (tail()) at the
+points of the rough phase, one row per point of the line and friction mu = mu_max j / mu_points (j = 1 ..
+mu_points; defaults 1.2 and 12, mu_max in (0, 1e6], mu_points in [1, 1000]) above its mu2, then mu = inf. About
+0.25 s per row. Returns arrays with the columns of that command: eps or beta0, mu1, mu2, mu, escapes (1: a spin
+above the threshold escapes, 0: none does, -1: undefined), threshold (bulk rms spins; inf: no escape),
+escape_fraction, expected_escapees (N times it; N in [1, 1e15], default 1e6), crossover_tau_N (tau at which a
+typical sample of N overtakes its bulk; inf: none), crossover_tau_infinite (infinite sample), intermediate_asymptote
+(True where crossover_tau_N is finite: there the rough phase is only an intermediate asymptote), provenance.)";
 
 void bind_theory(py::module_& m) {
   m.def("rates", &rates, py::arg("T"), py::arg("R"), py::kw_only(), ROUGHCOOL_MATERIAL_ARGS,
@@ -458,7 +511,8 @@ void bind_theory(py::module_& m) {
   m.def("mu1", &mu1_py, py::kw_only(), py::arg("eps") = Material{}.eps, py::arg("beta0") = Material{}.beta0,
         py::arg("q") = Material{}.q, mu1_doc);
   m.def("phase", &phase_py, py::kw_only(), py::arg("eps") = py::none(), py::arg("beta0") = Material{}.beta0,
-        py::arg("q") = Material{}.q, phase_doc);
+        py::arg("q") = Material{}.q, py::arg("escape") = false, py::arg("N") = py::none(),
+        py::arg("mu_max") = py::none(), py::arg("mu_points") = py::none(), phase_doc);
 }
 
 }  // namespace roughcool::python

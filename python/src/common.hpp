@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,9 +32,27 @@ py::object to_python(const nlohmann::ordered_json& j);
 /// The provenance fields as a dict, with "interface": "python" added after the command.
 py::dict provenance_dict(const Provenance& p);
 
+/// A quantity that may not exist: a float, or None.
+inline py::object optional(const std::optional<double>& x) {
+  return x ? py::object(py::float_(*x)) : py::object(py::none());
+}
+/// Why a quantity does not exist: the text, or None when it does.
+inline py::object reason(const std::string& why) {
+  return why.empty() ? py::object(py::none()) : py::object(py::str(why));
+}
+
 py::array_t<double> to_array(const std::vector<double>& v);
 /// A sequence or array of floats (or one float) as a vector.
 std::vector<double> to_vector(const py::handle& values);
+
+/// The output times of `roughcool cool` and `roughcool sonine` without explicit times: log-spaced from 1e-3 to 1e6,
+/// 61 points.
+inline constexpr double default_tau_min = 1e-3, default_tau_max = 1e6;
+inline constexpr int default_points = 61;
+/// The output times of a keyword call: `tau` (a sequence), or the log-spaced grid tau_min .. tau_max with `points`
+/// values (each None: its default), not both (InputError).
+std::vector<double> output_times(const py::object& tau, const py::object& tau_min, const py::object& tau_max,
+                                 const py::object& points);
 
 /// An integer argument in [lo, hi]; an integral float (1e6) is accepted. InvalidParameter naming `name` otherwise.
 std::uint64_t count_arg(const std::string& name, const py::handle& value, double lo, double hi);
@@ -50,5 +69,6 @@ E enum_arg(const std::string& name, const std::string& text) {
 void bind_theory(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_tail(py::module_& m);
+void bind_sonine(py::module_& m);
 
 }  // namespace roughcool::python

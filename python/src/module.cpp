@@ -6,6 +6,7 @@
 #include <map>
 
 #include "common.hpp"
+#include "roughcool/theory/cooling.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/version.hpp"
 
@@ -61,6 +62,25 @@ std::vector<double> to_vector(const py::handle& values) {
   return {a.data(), a.data() + a.size()};
 }
 
+std::vector<double> output_times(const py::object& tau, const py::object& tau_min, const py::object& tau_max,
+                                 const py::object& points) {
+  if (!tau.is_none()) {
+    // The explicit times and the grid are two ways of giving the same thing: both at once is refused.
+    const std::pair<const char*, const py::object*> grid[] = {{"tau_min", &tau_min}, {"tau_max", &tau_max},
+                                                              {"points", &points}};
+    for (const auto& [name, value] : grid)
+      if (!value->is_none())
+        throw InputError(fmt::format("tau and {} are two ways of giving the output times: give one", name));
+    return to_vector(tau);
+  }
+  const double lo = tau_min.is_none() ? default_tau_min : tau_min.cast<double>();
+  const double hi = tau_max.is_none() ? default_tau_max : tau_max.cast<double>();
+  const int n = points.is_none()
+                    ? default_points
+                    : static_cast<int>(count_arg("points", points, 2, static_cast<double>(max_output_times)));
+  return log_spaced(lo, hi, n);
+}
+
 namespace {
 
 // The integer value of `value` (an int, a numpy integer or an integral float), as its text if it is not one.
@@ -107,7 +127,7 @@ namespace {
 // The keyword that sets a library parameter: its name with '-' written '_', or the keyword of another name.
 std::string keyword_of(const std::string& name) {
   static const std::map<std::string, std::string> renamed{
-      {"fixed_step", "rk4_step"}, {"histogram_bins", "bins"}, {"t_c", "tc"}};
+      {"fixed_step", "rk4_step"}, {"histogram_bins", "bins"}, {"t_c", "tc"}, {"r0", "R0"}};
   const auto it = renamed.find(name);
   std::string k = it != renamed.end() ? it->second : name;
   std::replace(k.begin(), k.end(), '-', '_');
@@ -145,4 +165,5 @@ PYBIND11_MODULE(_core, m) {
   rp::bind_theory(m);
   rp::bind_sim(m);
   rp::bind_tail(m);
+  rp::bind_sonine(m);
 }

@@ -18,7 +18,7 @@ if(NOT roughcool_pytest_rc EQUAL 0)
                  "Debian 12: apt-get install python3-pytest python3-scipy)")
   return()
 endif()
-foreach(name rates cool phase sim analyze tail)
+foreach(name rates cool phase sim analyze tail sonine)
   add_test(NAME python_test_${name}
     COMMAND ${CMAKE_COMMAND} -E env ${roughcool_python_env} ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${name}.py

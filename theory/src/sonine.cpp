@@ -437,4 +437,64 @@ SonineTrajectory sonine_trajectory(const Material& m, const SonineStart& start, 
   return tr;
 }
 
+namespace {
+nlohmann::ordered_json optional_value(const std::optional<double>& x) {
+  return x ? json_number(*x) : nlohmann::ordered_json();
+}
+nlohmann::ordered_json reason_value(const std::string& why) {
+  return why.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(why);
+}
+constexpr const char* model_text =
+    "first Sonine approximation (cumulants a20, a02, a11) of the homogeneous Boltzmann-Enskog equation, Walton rule "
+    "(docs/sonine.md)";
+constexpr const char* method_text =
+    "collisional moments: polynomial algebra done symbolically, impact-angle integrals of eta by adaptive "
+    "Gauss-Legendre between the kinks of eta";
+}  // namespace
+
+nlohmann::ordered_json sonine_json(const SonineStationary& s) {
+  nlohmann::ordered_json j;
+  j["theta"] = optional_value(s.theta);
+  j["a20"] = optional_value(s.a20);
+  j["a02"] = optional_value(s.a02);
+  j["a11"] = optional_value(s.a11);
+  j["reason"] = reason_value(s.reason);
+  j["closure_breaks"] = s.closure_breaks;
+  j["closure_reason"] = reason_value(s.closure_reason);
+  j["gaussian_theta"] = optional_value(s.gaussian_theta);
+  j["unstable_theta"] = optional_value(s.unstable_theta);
+  j["cooling_rate"] = optional_value(s.cooling_rate);
+  j["growth_rate"] = optional_value(s.growth_rate);
+  return j;
+}
+
+Provenance sonine_provenance(const Material& m, const SonineOptions& opt, const SonineStationary& s) {
+  Provenance p = Provenance::for_command("sonine");
+  p.material(m)
+      .set("model", std::string(model_text) + "; stationary state with all products of cumulants dropped")
+      .set("method", std::string(method_text) + "; theta by TOMS 748 on a log grid of R/T")
+      .set("rel_tol", opt.rel_tol)
+      .set("quadrature_error", s.rel_error)
+      .set("evaluations", s.evaluations)
+      .set("seed", nullptr);
+  return p;
+}
+
+std::string closure_text(const SonineTrajectory& t) { return t.breakdown_tau ? t.reason : std::string("holds"); }
+
+Provenance sonine_provenance(const Material& m, const SonineOptions& opt, const SonineStart& start,
+                             const SonineTrajectory& t) {
+  Provenance p = Provenance::for_command("sonine");
+  p.material(m)
+      .set("model", std::string(model_text) + "; products of cumulants kept as the moment algebra gives them")
+      .set("method", std::string(method_text) + "; ODE: CVODE BDF, rtol 1e-10")
+      .set("rel_tol", opt.rel_tol)
+      .set("T0", 1.0)
+      .set("R0", start.r0)
+      .set("closure", closure_text(t))
+      .set("breakdown_tau", optional_value(t.breakdown_tau))
+      .set("seed", nullptr);
+  return p;
+}
+
 }  // namespace roughcool

@@ -418,4 +418,15 @@ std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, 
   return out;
 }
 
+void set_escape_provenance(Provenance& p, double size, double mu_max, int mu_points) {
+  p.set("N", size).set("mu_max", mu_max).set("mu_points", mu_points)
+      .set("escape_model", "one tagged sphere in a Gaussian HCS bath, Walton rule, no floor (docs/tail.md); "
+                           "escapes: a spin above the threshold grows against the bulk's for ever")
+      .set("escape_method", "roughcool tail at each point: threshold by TOMS 748, crossover from the typical "
+                            "order statistics of a sample of N (crossover_tau_N) and of an infinite sample")
+      .set("missing_value", "escapes -1 = undefined (the bulk does not cool); threshold inf = no escape; "
+                            "crossover_tau inf = no crossover (no escapee in a typical sample of N, or no escape); "
+                            "intermediate_asymptote 1 = a typical sample of N overtakes its bulk at crossover_tau_N");
+}
+
 }  // namespace roughcool

@@ -22,6 +22,7 @@
 
 #include "roughcool/theory/integrators.hpp"
 #include "roughcool/theory/material.hpp"
+#include "roughcool/theory/provenance.hpp"
 
 namespace roughcool {
 
@@ -116,5 +117,17 @@ SonineTrajectory sonine_trajectory(const Material& m, const SonineStart& start, 
 
 /// Throws InvalidParameter unless the options are in range.
 void validate(const SonineOptions& opt);
+
+/// The fields of a stationary state as `roughcool sonine --json` writes them (and the Python function returns them):
+/// theta, a20, a02, a11, reason, closure_breaks, closure_reason, gaussian_theta, unstable_theta, cooling_rate,
+/// growth_rate; null where a value is empty.
+nlohmann::ordered_json sonine_json(const SonineStationary& s);
+/// What produced a stationary state: command "sonine", material, model, method, tolerance and work.
+Provenance sonine_provenance(const Material& m, const SonineOptions& opt, const SonineStationary& s);
+/// What produced a trajectory: the same with its start and whether the closure held (closure, breakdown_tau).
+Provenance sonine_provenance(const Material& m, const SonineOptions& opt, const SonineStart& start,
+                             const SonineTrajectory& t);
+/// The closure of a trajectory in words: "holds", or why it broke.
+std::string closure_text(const SonineTrajectory& t);
 
 }  // namespace roughcool

@@ -13,6 +13,7 @@
 
 #include "roughcool/theory/material.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
+#include "roughcool/theory/provenance.hpp"
 
 namespace roughcool {
 
@@ -97,6 +98,11 @@ struct EscapePoint {
 /// Costs about 0.25 s of one core per point. Throws InvalidParameter: size outside [1, 1e15], a mu not in (0, inf).
 std::vector<EscapePoint> rough_phase_escape(const std::vector<FoldPoint>& line, const std::vector<double>& mu,
                                             double size);
+
+/// Adds to `p` what produced a table of rough_phase_escape over the grid mu = mu_max j / mu_points (j = 1 ..
+/// mu_points) with sample size `size` (roughcool phase --escape and its Python function): N, mu_max, mu_points,
+/// escape_model, escape_method and missing_value (how values that do not exist are written).
+void set_escape_provenance(Provenance& p, double size, double mu_max, int mu_points);
 
 namespace detail {
 /// tagged_spin_rates at T = 1, bath ratio k = R/T, spin s, without validation (what tail_theory calls).
