@@ -276,6 +276,12 @@ std::string message_with_flag(const InvalidParameter& e, const CLI::App* command
   return flag + ": " + what;
 }
 
+InvalidParameter as_tau_max_refusal(const InvalidParameter& e, double tau_max) {
+  std::string allowed = e.allowed();
+  if (allowed.starts_with("[0, ")) allowed.replace(0, 4, "(tau_min, ");
+  return InvalidParameter("tau-max", allowed, tau_max);
+}
+
 void announce_long_work(std::string_view command, const std::string& what, double seconds) {
   if (!(seconds > 60.0) || !std::isfinite(seconds)) return;
   const std::string duration = seconds < 3600.0    ? fmt::format("{:.0f} min", seconds / 60.0)

@@ -48,6 +48,9 @@ struct OutputOptions {
 
 /// Checks a double is finite (NaN and inf are rejected) and inside [lo, hi]; throws InvalidParameter otherwise.
 void require_range(const std::string& name, double value, double lo, double hi, const std::string& allowed);
+/// The library's refusal of an output time ("tau", range from 0) as that of the grid's last time --tau-max (range
+/// from --tau-min): on a log-spaced grid it is tau-max that must come down.
+InvalidParameter as_tau_max_refusal(const InvalidParameter& e, double tau_max);
 /// Validator for a count option: an integer in [lo, 2^30], checked on the text, so that "-5" is refused instead of
 /// wrapping around to 2^64 - 5 in a std::size_t; "1e3" is accepted as 1000. Message: "NAME = TEXT is out of
 /// range: allowed ...".

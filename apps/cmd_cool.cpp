@@ -48,12 +48,7 @@ CoolResult run_cool(const CoolArgs& a) {
       return cool(m, a.T0, a.R0, taus, o);
     } catch (const InvalidParameter& e) {
       // Times beyond what a double can hold: on the log-spaced grid it is its last time that must come down.
-      // Its range starts above --tau-min rather than at the library's 0 for any output time.
-      if (e.name() == "tau" && a.tau.empty()) {
-        std::string allowed = e.allowed();
-        if (allowed.starts_with("[0, ")) allowed.replace(0, 4, "(tau_min, ");
-        throw InvalidParameter("tau-max", allowed, a.grid.tau_max);
-      }
+      if (e.name() == "tau" && a.tau.empty()) throw as_tau_max_refusal(e, a.grid.tau_max);
       // Too early a first time: with a list of times it is the list's first.
       if (e.name() == "tau_min" && !a.tau.empty()) throw InvalidParameter("tau", e.allowed(), a.tau.front());
       throw;

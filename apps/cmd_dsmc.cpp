@@ -68,7 +68,7 @@ void add_dsmc_options(CLI::App& cmd, DsmcArgs& args) {
   o->mat.add_to(*c);
   c->add_option("--N", o->N, "number of simulated particles (>= 3: two spheres alone keep their spin difference); "
                 "statistical errors scale as 1/sqrt(N)")
-      ->transform(count_in_range("N", 1))
+      ->transform(count_in_range("N", 3))
       ->capture_default_str();
   c->add_option("--R0", o->p.R0, fmt::format("initial rotational temperature T_rot(0)/T_tr(0) (Maxwellian spins), in [0, {:g}]: the spin heats T, "
                             "and the collisions per unit tau grow like sqrt(T) with it",

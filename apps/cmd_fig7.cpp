@@ -37,7 +37,14 @@ TableResult run_fig7(const Fig7Args& a) {
       if (e.name() != "mu") throw;
       throw InvalidParameter("mu-list", "values in [0, inf]", mu);  // a list item: its flag is --mu-list
     }
-    const auto r = cool(m, 1.0, 0.0, taus, o);
+    const auto r = [&] {
+      try {
+        return cool(m, 1.0, 0.0, taus, o);
+      } catch (const InvalidParameter& e) {
+        if (e.name() == "tau") throw as_tau_max_refusal(e, a.grid.tau_max);
+        throw;
+      }
+    }();
     for (const auto& p : r.points) result.table.rows.push_back({mu, p.tau, p.T, p.R});
   }
   result.meta.material(a.material.m).set("mu", "see column mu").set("T0", 1.0).set("R0", 0.0).set("model", "full")

@@ -123,8 +123,11 @@ int main(int argc, char** argv) {
     for (const auto* sub : app.get_subcommands()) command = sub;
     return app::bad_input(app::message_with_flag(e, command));
   } catch (const sim::DirectoryInUse& e) {
-    // The library says what the directory holds; the options that deal with it are the program's.
-    return app::bad_input(fmt::format("{} ({}--force, or another --out)", e.what(), e.resumable() ? "--resume, " : ""));
+    // The library says what the directory holds; the options that deal with it are the program's (dsmc has no
+    // --resume).
+    for (const auto* sub : app.get_subcommands()) command = sub;
+    const bool resume = e.resumable() && command != nullptr && command->get_option_no_throw("--resume") != nullptr;
+    return app::bad_input(fmt::format("{} ({}--force, or another --out)", e.what(), resume ? "--resume, " : ""));
   } catch (const InputError& e) {
     return app::bad_input(e.what());
   } catch (const std::exception& e) {

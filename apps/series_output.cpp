@@ -44,7 +44,7 @@ CLI::Option* add_series_options(CLI::App& c, const SeriesArgs& a, const std::str
       ->capture_default_str();
   c.add_option("--out", a.run.dir, "output directory (" + files + ")")->required();
   c.add_option("--snapshot-tau", a.run.snapshot_tau,
-               "write all (v, omega) at these tau values (binary format, docs/sim.md)")
+               "write all (v, omega) at these tau values (HDF5 snapshots, docs/snapshots.md)")
       ->delimiter(',');
   c.add_option("--points-per-decade", a.run.points_per_decade, "time-series points per decade of tau")
       ->transform(count_in_range("points-per-decade", 1, sim::max_points_per_decade))

@@ -136,6 +136,13 @@ std::vector<SweepPoint> parse_materials(std::string_view text, const std::string
 }
 
 std::vector<SweepPoint> read_materials(const std::string& path) {
+  // Checked before opening: a FIFO would block the open, and a device such as /dev/zero has no end.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(fmt::format("cannot read the materials file '{}': it is a directory", path));
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("cannot read the materials file '{}': it is not a regular file (a device, FIFO or "
+                                 "socket)", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("cannot read the materials file '{}': {}", path, std::strerror(errno)));
   std::ostringstream s;

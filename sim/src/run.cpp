@@ -134,6 +134,9 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
   validate(params);
   validate(opts);
   const std::string ckpt = opts.dir.empty() ? std::string() : (std::filesystem::path(opts.dir) / "checkpoint.bin").string();
+  // Found before the work rather than at the first checkpoint, after it.
+  if (std::error_code ec; !ckpt.empty() && opts.checkpoints && std::filesystem::is_directory(ckpt, ec))
+    throw InputError(fmt::format("cannot write checkpoint '{}': it is a directory", ckpt));
 
   SimRunResult res;
   std::vector<Row> rows;

@@ -29,8 +29,11 @@ std::uint32_t crc32(const void* data, std::size_t n) {
 }
 
 std::string read_file(const std::string& path, const std::string& what) {
+  // Checked before opening: a FIFO would block the open, and a device such as /dev/zero has no end.
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw InputError(fmt::format("cannot read {} '{}': it is a directory", what, path));
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(fmt::format("cannot read {} '{}': it is not a regular file (a device, FIFO or socket)", what, path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("cannot read {} '{}': {}", what, path, std::strerror(errno)));
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -9,6 +9,13 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
   # CLI11 said "snapshots is required".
   roughcool_cli_test(analyze_no_file 2 "analyze: no snapshots given: snapshot files \\(HDF5, or the binary format of earlier versions\\) expected" analyze)
   roughcool_cli_test(plot_analyze_not_png 2 "--plot: 'x.svg' is not a file name ending in .png" analyze no-such-snapshot.h5 --plot x.svg)
+  # A device has no end (/dev/zero grew memory by 100 MB/s) and a FIFO blocked the open.
+  roughcool_cli_test(analyze_dev_zero_not_a_regular_file 2 "cannot read snapshot '/dev/zero': it is not a regular file" analyze /dev/zero)
+  add_test(NAME cli_analyze_fifo_not_a_regular_file
+    COMMAND bash -c "rm -f analyze_fifo && mkfifo analyze_fifo && timeout 20 $<TARGET_FILE:roughcool> analyze analyze_fifo 2>&1; echo \" exit=$?\""
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli_analyze_fifo_not_a_regular_file PROPERTIES PASS_REGULAR_EXPRESSION
+    "cannot read snapshot 'analyze_fifo': it is not a regular file.* exit=2")
   roughcool_cli_test(analyze_missing_file 2 "cannot read snapshot 'no-such-snapshot.h5'" analyze no-such-snapshot.h5)
   # A Python that has h5py: the one on PATH, or the system's (Debian's python3-h5py).
   set(python_with_h5py "")

@@ -47,6 +47,10 @@ roughcool_cli_test(cool_conservative_tau_1e10 0 "\n10000000000,0\\.4999999999[0-
 # Results a double cannot hold, and inputs beyond the supported range, are refused by name.
 roughcool_cli_test(cool_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, about 9\\.0[0-9]e\\+154\\]: beyond, T\\(tau\\) leaves \\[1e-307, 1e307\\]"
                    cool --tau-max 1e300)
+# In the smooth phase (Fig. 3's material) the rates overflowed between output times, before T was seen to leave the
+# doubles: "rhs returned NaN/inf", exit 1, for tau-max from 1e156 on with every method.
+roughcool_cli_test(cool_fig3_tau_max_1e200_refused_not_solver_failure 2 "^roughcool: error: --tau-max: tau-max = 1e\\+200 is out of range: allowed \\(--tau-min, about 5\\.2[0-9]e\\+154\\]: beyond, T\\(tau\\) leaves"
+                   cool --eps 0.3 --mu 0.2 --tau-max 1e200 --method cvode-bdf)
 roughcool_cli_test(cool_tau_max_below_limit 0 "\n5e\\+154,[0-9.]+e-30[0-9],[0-9.]+e-30[0-9]" cool --tau-max 5e154 --points 3 --mu inf)
 roughcool_cli_test(cool_smooth_tau_max_1e300_underflows_T 2 "^roughcool: error: --tau-max: tau-max = 1e\\+300 is out of range: allowed \\(--tau-min, about 2\\.3[0-9]e\\+155\\]"
                    cool --model smooth --tau-max 1e300)

@@ -4,7 +4,8 @@
 if(NOT CMAKE_SCRIPT_MODE_FILE)
 # roughcool dsmc: bad input is one line and exit code 2.
 roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
-roughcool_cli_test(dsmc_N_2_refused_spin_difference_frozen 2 "--N: N = 2 is out of range: allowed an integer >= 3 \\(with 2 spheres the spin about the mean never changes\\)" dsmc --N 2 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_N_2_refused 2 "--N: N = 2 is out of range: allowed an integer in \\[3, 2\\^30\\]" dsmc --N 2 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
+roughcool_cli_test(dsmc_help_says_why_3_spheres 0 ">= 3: two spheres alone keep their spin difference" dsmc --help)
 roughcool_cli_test(dsmc_tau_max_0 2 "tau-max = 0 is out of range" dsmc --tau-max 0 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_replicas_0 2 "replicas = 0 is out of range" dsmc --replicas 0 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_eps_range 2 "eps = 1.5 is out of range" dsmc --eps 1.5 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
@@ -50,6 +51,12 @@ roughcool_plot_test(dsmc @plot_dsmc/series.csv dsmc --N 2000 --tau-max 100 --rep
 roughcool_plot_test(dsmc_cohesion @plot_dsmc_cohesion/series.csv
                     dsmc --N 1000 --tau-max 10 --cohesion 0.3 --out plot_dsmc_cohesion --force)
 roughcool_cli_test(plot_dsmc_not_png 2 "--plot: 'x' is not a file name ending in .png" dsmc --N 200 --tau-max 10 --out plot_never --force --plot x)
+# A directory holding a sim run: dsmc, which cannot resume, does not offer --resume.
+add_test(NAME cli_dsmc_taken_directory_no_resume_offered
+  COMMAND bash -c "rm -rf dsmc_taken && $<TARGET_FILE:roughcool> sim --N 200 --tau-max 1 --out dsmc_taken >/dev/null 2>&1 && $<TARGET_FILE:roughcool> dsmc --N 200 --tau-max 1 --out dsmc_taken 2>&1 | head -1"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_dsmc_taken_directory_no_resume_offered PROPERTIES PASS_REGULAR_EXPRESSION
+  "\\(--force, or another --out\\)$" FAIL_REGULAR_EXPRESSION "--resume")
 # A run expected to take more than a minute says so before it starts: its collisions and about how long they take
 # (killed after 5 s: only the first line matters).
 add_test(NAME cli_dsmc_announces_a_long_run

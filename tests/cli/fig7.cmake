@@ -11,3 +11,5 @@ roughcool_cli_test(fig7_trailing_comma_refused 2 "--mu-list: an empty item in th
 roughcool_cli_test(fig7_mu_list_negative_zero_item 0 "mu" fig7 --mu-list=0.1,-0 --points 2)
 # One block per mu, the time grid in each.
 roughcool_plot_test(fig7 5,5,5 fig7 --mu-list 0.05,0.5,inf --points 5)
+# A time beyond the doubles is --tau-max's to bring down, not an internal "tau = 5.2e156".
+roughcool_cli_test(fig7_tau_max_1e200_names_tau_max 2 "^roughcool: error: --tau-max: tau-max = 1e\\+200 is out of range: allowed \\(--tau-min, about" fig7 --tau-max 1e200)

@@ -311,6 +311,10 @@ run_bad("--force into a directory named checkpoint.bin" ${common} --tau-max 1 --
 if(NOT EXISTS ${WORK}/ckdir/checkpoint.bin/notes.txt)
   message(FATAL_ERROR "--force deleted a directory of the user's named checkpoint.bin")
 endif()
+# ... and refused before the work: this run (some 4e7 collisions) would take longer than run_bad's 30 s.
+file(MAKE_DIRECTORY ${WORK}/ckdir_long/checkpoint.bin)
+run_refused("checkpoint.bin is a directory, found before the run" "cannot write checkpoint '.*checkpoint.bin': it is a directory"
+            --N 200000 --tau-max 1e5 --out ${WORK}/ckdir_long)
 file(MAKE_DIRECTORY ${WORK}/userfiles/series.csv)
 file(WRITE ${WORK}/userfiles/series.csv/important.txt "the user's")
 file(WRITE ${WORK}/userfiles/snapshot_mine.bin "the user's")

@@ -5,6 +5,8 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad_range.csv "name,eps,mu,beta0,q\
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sweep_bad_fields.csv "name,eps,mu,beta0\na,0.9,0.5\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/sweep_no_beta0.csv "name,eps,mu\na,0.9,0.5\n")
 # A malformed materials file or grid: one line naming the row (line) and the column (field), exit 2.
+roughcool_cli_test(sweep_materials_dev_zero 2 "cannot read the materials file '/dev/zero': it is not a regular file" sweep --materials /dev/zero --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_never)
+roughcool_cli_test(sweep_materials_directory 2 "cannot read the materials file '/': it is a directory" sweep --materials / --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_never)
 roughcool_cli_test(sweep_materials_bad_number 2 "sweep_bad_number.csv: line 3, column mu: 'abc' is not a number"
                    sweep --materials sweep_bad_number.csv --out ${sweep_bad})
 roughcool_cli_test(sweep_materials_bad_range 2 "sweep_bad_range.csv: line 2, column q: q = 0.9 is out of range"

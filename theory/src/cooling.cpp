@@ -180,6 +180,12 @@ std::string exp_text(double log_value) {
 // Out of range at a later output time: the times are refused beyond the last one allowed. For T it is estimated
 // from the value reached on Haff's law (T ~ tau^-2 in every phase: ln T falls by 2 per e-fold of tau); for R, whose
 // decay law depends on the phase, it is the last output time that could be held, tau_held.
+// Thrown by a right-hand side evaluated where T or R (given as its logarithm) has left the doubles.
+struct LeftTheDoubles {
+  const char* quantity;
+  double tau, log_value;
+};
+
 [[noreturn]] void refuse_time(const char* quantity, double tau, double log_value, double tau_held) {
   const bool haff = quantity == std::string_view("T") && std::isfinite(log_value) && log_value < log_min;
   const std::string limit = haff ? fmt::format("about {:.3g}", std::max(tau_held, tau * std::exp(0.5 * (log_value - log_min))))
@@ -401,6 +407,12 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
     const double dtau_ds = std::exp(s) / sigma;  // tau = e^s / sigma
     dy[0] = dtau_ds * dX;
     if (!no_rotation) dy[1] = dtau_ds * dY;
+    // A step that takes T or R beyond the doubles can make the rates overflow before an output time sees it:
+    // that is the same refusal as at an output time, not a solver failure.
+    if (!std::isfinite(dy[0]) || (!no_rotation && !std::isfinite(dy[1]))) {
+      if (!representable(y[0])) throw LeftTheDoubles{"T", std::exp(s) / sigma, y[0]};
+      if (!no_rotation && !representable(y[0] + y[1])) throw LeftTheDoubles{"R", std::exp(s) / sigma, y[0] + y[1]};
+    }
   };
   // The integration grid: the outputs, plus check points at most one unit of s (a factor e in tau) apart, where the
   // solution may be handed over to the fixed-point solution (see below) even when the outputs are far apart.
@@ -429,6 +441,7 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
   std::size_t i = first;
   std::optional<FixedPointHandover> handover;
   const FixedPointDetector detector(rates, m, o.rtol);
+  try {
   r.stats = integrate_until(
       p, std::log(sigma * tau_s), std::span<const double>(y0.data(), p.dim), s_grid, ode,
       [&](double, std::span<const double> y) {
@@ -440,6 +453,9 @@ CoolingResult cool_full(const Material& m, double T0, double R0, std::span<const
         handover = detector.check(tau_j, y[0], y[1]);
         return handover.has_value();
       });
+  } catch (const LeftTheDoubles& e) {
+    refuse_time(e.quantity, e.tau, e.log_value, r.points.empty() ? 0.0 : r.points.back().tau);
+  }
   // The rest follows the fixed-point solution in closed form: no step is spent where nothing changes but ln T.
   for (; handover && i < tau_out.size(); ++i) {
     const double tau = tau_out[i];
