@@ -77,10 +77,13 @@ CLI::Validator count_in_range(const std::string& name, double lo, double hi) {
   return CLI::Validator(
       [name, lo, hi, range](std::string& text) -> std::string {
         double x = 0;
-        if (CLI::detail::lexical_cast(text, x) && x >= lo && x <= hi && x == std::floor(x)) {
+        const bool read = CLI::detail::lexical_cast(text, x);
+        if (read && x >= lo && x <= hi && x == std::floor(x)) {
           text = std::to_string(static_cast<long long>(x));  // "1e3" -> "1000", which the integer option reads
           return {};
         }
+        if (!read || !std::isfinite(x) || x != std::floor(x))
+          return fmt::format("{} = {} is not an integer: allowed an integer in {}", name, text, range);
         return fmt::format("{} = {} is out of range: allowed an integer in {}", name, text, range);
       },
       "INT in " + range);

@@ -102,6 +102,50 @@ compare::Plot spin_plot(const std::vector<sim::Snapshot>& snaps, const Provenanc
 }
 
 
+// The value of `key` in a snapshot's provenance ("key: value" lines); empty when it has none.
+std::string provenance_value(const std::string& provenance, const std::string& key) {
+  std::size_t pos = 0;
+  while (pos < provenance.size()) {
+    std::size_t end = provenance.find('\n', pos);
+    if (end == std::string::npos) end = provenance.size();
+    const std::string_view line(provenance.data() + pos, end - pos);
+    if (line.size() > key.size() + 1 && line.substr(0, key.size()) == key && line[key.size()] == ':')
+      return std::string(line.substr(key.size() + 2 <= line.size() ? key.size() + 2 : key.size() + 1));
+    pos = end + 1;
+  }
+  return {};
+}
+
+// What the analysed snapshots were run with, from their provenance: the material and the command of the first,
+// and the seed and stream of each (one value when all share it).
+void set_snapshot_provenance(Provenance& meta, const std::vector<sim::Snapshot>& snaps) {
+  const std::string& p = snaps.front().provenance;
+  for (const char* key : {"command", "eps", "mu", "beta0", "beta_min", "q", "cohesion_kappa"}) {
+    const std::string v = provenance_value(p, key);
+    if (v.empty()) continue;
+    const std::string name = std::string(key) == "command" ? "source_command" : key;
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    if (end && *end == '\0' && end != v.c_str())
+      meta.set(name, x);
+    else
+      meta.set(name, v);
+  }
+  std::vector<std::uint64_t> seeds, streams;
+  for (const auto& s : snaps) {
+    seeds.push_back(s.seed);
+    streams.push_back(s.stream);
+  }
+  const auto one_or_all = [&](const char* key, const std::vector<std::uint64_t>& x) {
+    if (std::all_of(x.begin(), x.end(), [&](std::uint64_t y) { return y == x.front(); }))
+      meta.set(key, x.front());
+    else
+      meta.set(std::string(key) + "s", x);
+  };
+  one_or_all("seed", seeds);
+  one_or_all("stream", streams);
+}
+
 AnalyzeResult run_analyze(const AnalyzeArgs& a) {
   // The grid is checked before any file is read: a bad option costs no reading of large files.
   compare::validate(a.options);
@@ -111,6 +155,7 @@ AnalyzeResult run_analyze(const AnalyzeArgs& a) {
   const compare::Analysis an = compare::analyze_snapshots(snaps, a.files, a.options);
   Provenance meta = Provenance::for_command("analyze");
   meta.set("snapshots", a.files.size()).set("grid", a.options.grid);
+  set_snapshot_provenance(meta, snaps);
   // The packing fraction of the analysed run (snapshots of one run share it); DSMC snapshots have no positions.
   const compare::SnapshotPackingFraction phi = compare::packing_fraction_of(snaps.front());
   if (phi.phi)

@@ -64,14 +64,14 @@ compare::Plot series_plot(const Table& series, const Provenance& meta, const Mat
     }
   }
   PlotData d{{"tau", "T", "T_se", "R", "R_se", "R_over_T", "T_theory", "R_theory", "R_over_T_theory",
-              "T_over_theory", "R_over_theory"},
+              "T_over_theory", "R_over_theory", "T_over_theory_se", "R_over_theory_se"},
              {}};
   for (std::size_t i = 0; i < series.rows.size(); ++i) {
     const auto& r = series.rows[i];
     const double T = r[c_T], R = r[c_R];
     const double Tt = th.empty() ? nan : th[i].T, Rt = th.empty() ? nan : th[i].R;
-    d.rows.push_back({r[c_tau], T, se ? r[c_Tse] : nan, R, se ? r[c_Rse] : nan, R / T, Tt, Rt, Rt / Tt, T / Tt,
-                      R / Rt});
+    const double Tse = se ? r[c_Tse] : nan, Rse = se ? r[c_Rse] : nan;
+    d.rows.push_back({r[c_tau], T, Tse, R, Rse, R / T, Tt, Rt, Rt / Tt, T / Tt, R / Rt, Tse / Tt, Rse / Rt});
   }
   const CurveStyle sim_style = se ? CurveStyle::error_bars : CurveStyle::points;
   const auto sim_curve = [&](int y, int err, const std::string& title, int colour) {
@@ -100,8 +100,8 @@ compare::Plot series_plot(const Table& series, const Provenance& meta, const Mat
     Panel versus{what + " / theory", "tau", "simulation / Eq. (18)", AxisScale::automatic, AxisScale::linear};
     versus.key = "bottom left";
     versus.y_line = 1.0;
-    versus.curves = {{0, 1, 10, 0, CurveStyle::points, "T / T theory", 1},
-                     {0, 1, 11, 0, CurveStyle::points, "R / R theory", 2}};
+    // With replicas the ratios carry the standard error over them (of the numerator; the theory has none).
+    versus.curves = {sim_curve(10, 12, "T / T theory", 1), sim_curve(11, 13, "R / R theory", 2)};
     p.panels.push_back(versus);
   }
   return p;

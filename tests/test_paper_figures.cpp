@@ -152,3 +152,39 @@ TEST_CASE("Welch-Satterthwaite degrees of freedom of MD against DSMC") {
   // One replica: no spread, no degrees of freedom.
   CHECK(welch_dof(estimate({1.0}, false), a) == 0.0);
 }
+
+TEST_CASE("MD against DSMC: no more degrees of freedom than the side with fewer replicas") {
+  // Two MD replicas with a small spread against four DSMC replicas: Welch-Satterthwaite gives 2.5 degrees of
+  // freedom, trusting the one degree of freedom of MD's standard error (worked out by hand).
+  const Estimate md = estimate({1.040, 1.042}, false);
+  const Estimate ds = estimate({1.000, 1.002, 0.998, 1.001}, false);
+  CHECK(welch_dof(md, ds) == Approx(2.54).epsilon(1e-2));
+  CHECK(md_vs_dsmc_dof(md, ds) == Approx(1.0));
+  const double z = md.sigmas_from(ds);
+  CHECK(z == Approx(31.0).epsilon(1e-2));
+  CHECK(z > roughcool::compare::paper_differs_critical(welch_dof(md, ds)));  // Welch alone: differs
+  // With one degree of freedom a difference needs Student's t critical value (235.8 sigma): undetermined.
+  CHECK(std::string(roughcool::compare::paper_verdict(z, md_vs_dsmc_dof(md, ds))) == "undetermined");
+  // Many replicas on both sides: Welch-Satterthwaite's value stands where it is the smaller.
+  const Estimate a = estimate({1.0, 1.2, 1.1, 0.9, 1.05, 0.95, 1.1, 0.9}, false);
+  const Estimate b = estimate({1.0, 1.0001, 0.9999, 1.0, 1.0, 1.0, 1.0, 1.0}, false);
+  CHECK(md_vs_dsmc_dof(a, b) == Approx(welch_dof(a, b)));
+  CHECK(md_vs_dsmc_dof(a, b) <= 7.0);
+}
+
+TEST_CASE("collision rate over Enskog's from a run's rows") {
+  // Haff's law T = (1 + tau/t0)^-2 at the Enskog rate: the collisions per particle are the exact integral
+  // (3/4) t0 ln(1 + tau/t0) of (3/4) sqrt(T), so the ratio is 1 up to the quadrature of the grid.
+  const double t0 = 3.0;
+  std::vector<roughcool::sim::Row> rows{{0.0, 1.0, 0.0, 0.0}};
+  for (int k = -20; k <= 40; ++k) {
+    const double tau = std::pow(10.0, k / 10.0);
+    rows.push_back({tau, std::pow(1.0 + tau / t0, -2.0), 0.0, 0.75 * t0 * std::log1p(tau / t0)});
+  }
+  CHECK(enskog_rate_ratio(rows) == Approx(1.0).epsilon(2e-3));
+  // A gas that collides 2 % less often than Enskog's rate of its temperature.
+  auto slow = rows;
+  for (auto& r : slow) r.collisions_per_particle *= 0.98;
+  CHECK(enskog_rate_ratio(slow) == Approx(0.98).epsilon(2e-3));
+  CHECK(std::isnan(enskog_rate_ratio({rows.front()})));
+}

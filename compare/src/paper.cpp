@@ -210,6 +210,18 @@ Paper::Paper(PaperConfig config) : c_(std::move(config)) {
       if (other.dump() != mine) {
         foreign = true;
         what = "the files of a run with other parameters";
+        // Name the first parameter that differs, with both values.
+        const Json me = provenance().fields();
+        if (other.is_object()) {
+          for (auto it = me.begin(); it != me.end(); ++it) {
+            const auto o = other.find(it.key());
+            const std::string theirs = o == other.end() ? std::string("none") : o->dump();
+            if (o == other.end() || *o != it.value()) {
+              what += fmt::format(" ({} = {} there, {} here)", it.key(), theirs, it.value().dump());
+              break;
+            }
+          }
+        }
       }
     } else {
       for (const auto& e : fs::directory_iterator(dir, ec)) {

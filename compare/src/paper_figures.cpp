@@ -21,6 +21,7 @@
 #include "roughcool/theory/asymptotic.hpp"
 #include "roughcool/theory/collision.hpp"
 #include "roughcool/theory/cooling.hpp"
+#include "roughcool/theory/enskog.hpp"
 #include "roughcool/theory/error.hpp"
 #include "roughcool/theory/output_file.hpp"
 #include "roughcool/theory/phase_boundary.hpp"
@@ -173,7 +174,7 @@ struct QuantityCheck {
   std::string name;        ///< "T" or "R"
   Estimate md, ds;         ///< MD/theory and DSMC/theory; log: tail-dominated
   double z_md = 0, z_ds = 0, z_md_ds = 0;
-  double dof_md_ds = 0;    ///< Welch-Satterthwaite
+  double dof_md_ds = 0;    ///< md_vs_dsmc_dof
   std::string verdict() const { return paper_verdict(z_md, md.dof()); }
   std::string verdict_dsmc() const { return paper_verdict(z_ds, ds.dof()); }
   std::string verdict_md_dsmc() const { return paper_verdict(z_md_ds, dof_md_ds); }
@@ -208,60 +209,148 @@ QuantityCheck check_quantity(const SceneRun& r, int what, bool median) {
   q.z_md = q.md.sigmas_from(1.0);
   q.z_ds = q.ds.sigmas_from(1.0);
   q.z_md_ds = q.md.sigmas_from(q.ds);
-  q.dof_md_ds = welch_dof(q.md, q.ds);
+  q.dof_md_ds = md_vs_dsmc_dof(q.md, q.ds);
   return q;
 }
 
-// The reasons of a difference, each from a measured diagnostic.
-void explain(FigureResult& f, const std::vector<QuantityCheck>& qs, const FinalDiagnostics& d, const std::string& scene) {
-  std::vector<std::string> why;
-  const auto add = [&](const std::string& reason, const std::string& text) {
-    if (std::find(f.reasons.begin(), f.reasons.end(), reason) == f.reasons.end()) f.reasons.push_back(reason);
-    why.push_back(text);
+// The collision rate over Enskog's of each replica of MD and of DSMC (enskog_rate_ratio), and MD's over DSMC's.
+struct RateCheck {
+  Estimate md, ds;
+  double ratio = nan, ratio_se = nan, z = nan;  ///< md / ds, its standard error, |ratio - 1| / se
+  std::string text() const {
+    return fmt::format("collisions per particle per unit tau over Enskog's (3/4) sqrt(T): MD {}, DSMC {}, MD/DSMC "
+                       "= {:.4f} ± {:.4f} ({:.1f} σ)",
+                       md.text(), ds.text(), ratio, ratio_se, z);
+  }
+};
+
+RateCheck rate_check(const SceneRun& r) {
+  RateCheck c;
+  std::vector<double> m, d;
+  for (const auto& rows : r.md) m.push_back(enskog_rate_ratio(rows));
+  for (const auto& rows : r.ds) d.push_back(enskog_rate_ratio(rows));
+  c.md = estimate(m, false);
+  c.ds = estimate(d, false);
+  c.ratio = c.md.value / c.ds.value;
+  c.ratio_se = c.ratio * std::hypot(c.md.spread / c.md.value, c.ds.spread / c.ds.value);
+  c.z = sigmas(c.ratio, 1.0, c.ratio_se);
+  return c;
+}
+
+Json rate_details(const RateCheck& c) {
+  return Json{{"md", number(c.md.value)}, {"md_se", number(c.md.spread)}, {"dsmc", number(c.ds.value)},
+              {"dsmc_se", number(c.ds.spread)}, {"md_over_dsmc", number(c.ratio)},
+              {"md_over_dsmc_se", number(c.ratio_se)}, {"sigma", number(c.z)}};
+}
+
+// One reason of a difference: its name, the quantity it is about and its numbers.
+struct Why {
+  std::string reason, label, text;
+};
+
+// The reasons of the differences of `qs` (from the theory, and of MD from DSMC), each from a measured diagnostic,
+// appended to `whys`. A difference no diagnostic accounts for is "unexplained", with what was measured.
+void explain(std::vector<Why>& whys, const std::vector<QuantityCheck>& qs, const FinalDiagnostics& d,
+             const RateCheck& rate, const std::string& scene) {
+  const auto add = [&](const std::string& reason, const std::string& label, const std::string& text) {
+    whys.push_back({reason, label, text});
   };
   const int M = static_cast<int>(d.md.size());
   for (const auto& q : qs) {
     const std::string v = q.verdict();
-    if (v == verdict_agrees) continue;
     const std::string label = scene.empty() ? q.name : fmt::format("{} ({})", q.name, scene);
-    bool explained = false;
-    if (v == verdict_undetermined) {
-      add("too few replicas",
-          fmt::format("too few replicas: {} MD/theory = {} is {:.1f} σ from 1, above 3 σ but within Student's t "
-                      "critical value {:.3g} σ for {} replicas (MD/DSMC {:.1f} σ; {} of {} replicas homogeneous, "
-                      "flow energy fraction {})",
-                      label, q.md.text(), q.z_md, paper_differs_critical(q.md.dof()), q.md.n, q.z_md_ds,
-                      d.homogeneous, M, g4(d.flow.median)));
-      explained = true;
+    const bool md_ds_differs = q.verdict_md_dsmc() == verdict_differs;
+    const bool space = md_ds_differs && d.homogeneous < M;
+    if (v != verdict_agrees) {
+      bool explained = false;
+      if (v == verdict_undetermined) {
+        add("too few replicas", label,
+            fmt::format("too few replicas: {} MD/theory = {} is {:.1f} σ from 1, above 3 σ but within Student's t "
+                        "critical value {:.3g} σ for {} replicas (MD/DSMC {:.1f} σ; {} of {} replicas homogeneous, "
+                        "flow energy fraction {})",
+                        label, q.md.text(), q.z_md, paper_differs_critical(q.md.dof()), q.md.n, q.z_md_ds,
+                        d.homogeneous, M, g4(d.flow.median)));
+        explained = true;
+      }
+      if (q.verdict_dsmc() == verdict_differs && (q.ds.value - 1.0) * (q.md.value - 1.0) > 0) {
+        add("closure", label,
+            fmt::format("closure: {} DSMC/theory = {} ({:.1f} σ, {} replicas), the same way as MD ({}, {:.1f} σ)",
+                        label, q.ds.text(), q.z_ds, q.ds.n, q.md.text(), q.z_md));
+        explained = true;
+      }
+      if (q.name == "R" && d.fast_share.median > paper_tail_share) {
+        add("tail", label, fmt::format("tail: fast spinners hold {} of E_rot (median over replicas)", g4(d.fast_share.median)));
+        explained = true;
+      }
+      if (!explained && !space)
+        add("unexplained", label,
+            fmt::format("{}: no measured diagnostic accounts for it (DSMC {:.1f} σ from theory, MD/DSMC {:.1f} σ, "
+                        "{} of {} replicas homogeneous, fast spinners {} of E_rot)",
+                        label, q.z_ds, q.z_md_ds, d.homogeneous, M, g4(d.fast_share.median)));
     }
-    if (q.verdict_dsmc() == verdict_differs && (q.ds.value - 1.0) * (q.md.value - 1.0) > 0) {
-      add("closure", fmt::format("closure: {} DSMC/theory = {} ({:.1f} σ, {} replicas), the same way as MD ({}, {:.1f} σ)",
-                                 label, q.ds.text(), q.z_ds, q.ds.n, q.md.text(), q.z_md));
-      explained = true;
+    if (!md_ds_differs) continue;
+    // MD differs from DSMC: what of MD's own is measured.
+    if (space)
+      add("space", label,
+          fmt::format("space: {} MD/DSMC differ by {:.1f} σ; {} of {} replicas inhomogeneous ({}; flow "
+                      "energy fraction {})",
+                      label, q.z_md_ds, M - d.homogeneous, M,
+                      d.inhomogeneous_by.empty() ? std::string("-") : fmt::format("{}", fmt::join(d.inhomogeneous_by, ", ")),
+                      g4(d.flow.median)));
+    const double gap = q.md.value / q.ds.value;
+    const double gap_se = q.md.log ? nan : gap * std::hypot(q.md.spread / q.md.value, q.ds.spread / q.ds.value);
+    // In the Haff regime T falls as 1/(rate tau)^2, so a rate lower by a factor k leaves T higher by 1/k^2; the
+    // flow energy the temperature about the global mean counts as heat raises it by 1/(1 - flow energy fraction).
+    const double flow = std::isfinite(d.flow.median) ? d.flow.median : 0.0;
+    const double predicted = 1.0 / (rate.ratio * rate.ratio) / (1.0 - flow);
+    const bool rate_differs = rate.z > paper_agree_sigma;
+    if (q.name == "T" && rate_differs && (predicted - 1.0) * (gap - 1.0) > 0) {
+      const double residual = sigmas(gap, predicted, gap_se);
+      add("collision rate", label,
+          fmt::format("collision rate: {} MD/DSMC = {:.4f} ± {:.4f} ({:.1f} σ); {}, which makes T_MD/T_DSMC = "
+                      "(DSMC/MD)^2 = {:.4f}, and with the flow energy fraction {} counted as heat {:.4f}: {:.1f} σ "
+                      "from the measured ratio{}",
+                      label, gap, gap_se, q.z_md_ds, rate.text(), 1.0 / (rate.ratio * rate.ratio), g4(flow),
+                      predicted, residual,
+                      residual > paper_agree_sigma ? " (the rest is unexplained)" : ""));
+      if (residual > paper_agree_sigma) whys.back().reason = "collision rate, partly";
+    } else if (!space) {
+      add("unexplained", label,
+          fmt::format("unexplained: {} MD/DSMC = {} (MD {}, DSMC {}; {:.1f} σ, critical {:.3g}); measured: {} of {} "
+                      "replicas homogeneous (flow energy fraction {}), fast spinners {} of E_rot, {}",
+                      label, q.md.log ? fmt::format("{:.4g}", gap) : fmt::format("{:.4f} ± {:.4f}", gap, gap_se),
+                      q.md.text(), q.ds.text(), q.z_md_ds, paper_differs_critical(q.dof_md_ds), d.homogeneous, M,
+                      g4(d.flow.median), g4(d.fast_share.median), rate.text()));
     }
-    if (q.verdict_md_dsmc() == verdict_differs && d.homogeneous < M) {
-      add("space", fmt::format("space: {} MD/DSMC differ by {:.1f} σ; {} of {} replicas inhomogeneous ({}; flow "
-                               "energy fraction {})",
-                               label, q.z_md_ds, M - d.homogeneous, M,
-                               d.inhomogeneous_by.empty() ? std::string("-") : fmt::format("{}", fmt::join(d.inhomogeneous_by, ", ")),
-                               g4(d.flow.median)));
-      explained = true;
-    }
-    if (q.name == "R" && d.fast_share.median > paper_tail_share) {
-      add("tail", fmt::format("tail: fast spinners hold {} of E_rot (median over replicas)", g4(d.fast_share.median)));
-      explained = true;
-    }
-    if (!explained)
-      add("unexplained", fmt::format("{}: no measured diagnostic accounts for it (DSMC {:.1f} σ from theory, MD/DSMC {:.1f} σ, "
-                                     "{} of {} replicas homogeneous, fast spinners {} of E_rot)",
-                                     label, q.z_ds, q.z_md_ds, d.homogeneous, M, g4(d.fast_share.median)));
   }
-  for (const auto& w : why) f.why += (f.why.empty() ? "" : "; ") + w;
+}
+
+// The figure's reasons and why from `whys`: a one-line summary (each reason with the quantities it is about)
+// first, then the details with their numbers.
+void set_why(FigureResult& f, const std::vector<Why>& whys) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> by;
+  for (const auto& w : whys) {
+    const std::string name = w.reason == "collision rate, partly" ? "collision rate" : w.reason;
+    if (std::find(f.reasons.begin(), f.reasons.end(), name) == f.reasons.end()) f.reasons.push_back(name);
+    if (w.reason == "collision rate, partly" &&
+        std::find(f.reasons.begin(), f.reasons.end(), "unexplained") == f.reasons.end())
+      f.reasons.push_back("unexplained");
+    auto it = std::find_if(by.begin(), by.end(), [&](const auto& x) { return x.first == w.reason; });
+    if (it == by.end()) by.push_back({w.reason, {}}), it = by.end() - 1;
+    if (std::find(it->second.begin(), it->second.end(), w.label) == it->second.end()) it->second.push_back(w.label);
+  }
+  if (whys.empty()) return;
+  std::vector<std::string> summary, details;
+  for (const auto& [reason, labels] : by) summary.push_back(fmt::format("{} ({})", reason, fmt::join(labels, ", ")));
+  for (const auto& w : whys) details.push_back(w.text);
+  f.why = fmt::format("{}. Details: {}", fmt::join(summary, "; "), fmt::join(details, "; "));
 }
 
 std::vector<std::string> spatial_row(const std::string& label, const FinalDiagnostics& d) {
   const auto opt = [](const std::optional<double>& x) { return x ? g4(*x) : std::string("-"); };
-  return {label, fmt::format("{:.3g}", d.box.L), opt(d.box.L_over_Lc_start), opt(d.box.L_over_Lc_hcs),
+  const std::string hcs = d.box.L_over_Lc_hcs ? g4(*d.box.L_over_Lc_hcs)
+                                              : d.box.why_no_hcs.empty() ? std::string("-") : d.box.why_no_hcs;
+  return {label, fmt::format("{:.3g}", d.box.L), opt(d.box.L_over_Lc_start), hcs,
           fmt::format("{} (spread {})", g4(d.flow.median), fmt::format("{:.2g}", d.flow.median_se)),
           fmt::format("{} of {}", d.homogeneous, d.md.size()), g4(d.S_kmin.median), g4(d.local_T.median),
           fmt::format("{} (spread {})", g4(d.fast_share.median), fmt::format("{:.2g}", d.fast_share.median_se)),
@@ -269,8 +358,8 @@ std::vector<std::string> spatial_row(const std::string& label, const FinalDiagno
 }
 
 const std::vector<std::string> spatial_header{"scene", "box L (diameters)", "L/L_c start", "L/L_c HCS",
-                                              "flow energy fraction (median)", "homogeneous replicas", "S(k_min)",
-                                              "T_local/T", "fast-spinner share of E_rot (median)",
+                                              "flow energy fraction (median)", "homogeneous replicas", "S(k_min) (median)",
+                                              "T_local/T (median)", "fast-spinner share of E_rot (median)",
                                               "log-normal consistent (KS, 5 %)"};
 
 Json spatial_details(const FinalDiagnostics& d) {
@@ -280,6 +369,7 @@ Json spatial_details(const FinalDiagnostics& d) {
   return Json{{"box_L", d.box.L},
               {"L_over_Lc_start", d.box.L_over_Lc_start ? Json(*d.box.L_over_Lc_start) : Json(nullptr)},
               {"L_over_Lc_hcs", d.box.L_over_Lc_hcs ? Json(*d.box.L_over_Lc_hcs) : Json(nullptr)},
+              {"L_over_Lc_hcs_note", d.box.L_over_Lc_hcs ? std::string() : d.box.why_no_hcs},
               {"replicas", d.md.size()},
               {"flow_energy_fraction_median", number(d.flow.median)},
               {"flow_energy_fraction_spread", number(d.flow.median_se)},
@@ -388,7 +478,7 @@ Plot scene_plot(const SceneRun& r, bool median_R, const std::string& title, cons
   // log axis, whatever the span of one short run.
   const AxisScale ratio_axis = median_R ? AxisScale::log : AxisScale::automatic;
   Panel q{"simulation / theory", "tau", "ratio to Eq. (18)", AxisScale::log, ratio_axis};
-  q.key = "top left";
+  q.key = "bottom right";  // the early values spread widely (few collisions yet); late ones stay near 1
   q.y_line = 1;
   q.curves = {{0, 1, 10, 21, CurveStyle::error_bars, "T MD", 1}, {0, 1, 11, 22, CurveStyle::error_bars, Rs, 2},
               {0, 1, 12, 0, CurveStyle::points, "T DSMC", 3}, {0, 1, 13, 0, CurveStyle::points, "R DSMC", 4}};
@@ -451,7 +541,10 @@ FigureResult simulated_figure(int k, const FigureContext& ctx, const std::string
   f.statistic = median_R ? "T: " + qs[0].md.statistic() + "; R: " + qs[1].md.statistic() : qs[0].md.statistic();
   f.reference = 1.0;
   judge(f, qs, {"T/theory", "R/theory"});
-  explain(f, qs, d, "");
+  const RateCheck rate = rate_check(r);
+  std::vector<Why> whys;
+  explain(whys, qs, d, rate, "");
+  set_why(f, whys);
   f.paper_says = paper;
   if (f.verdict == verdict_undetermined)
     f.as_in_paper.reset();
@@ -465,11 +558,15 @@ FigureResult simulated_figure(int k, const FigureContext& ctx, const std::string
       "{:.1f} s, {} collisions{}.",
       r.scene.label, r.md.size(), paper_md_N, r.scene.phi, describe_packing_fraction(r.scene.phi), r.ds.size(),
       r.scene.dsmc_N, r.seconds, r.collisions, r.collapsed ? fmt::format("; {} replicas collapsed", r.collapsed) : ""));
+  f.notes.push_back(fmt::format("Collision rate: {} (the whole cooling run; 1 is the Enskog rate with the "
+                                "Carnahan-Starling g(sigma) = {:.4f} that tau contains).",
+                                rate.text(), carnahan_starling_g(r.scene.phi)));
   f.tables.push_back(scene_table(r, median_R));
   f.tables.push_back(table("Spatial diagnostics of the final MD snapshots (roughcool analyze, grid 4).", spatial_header,
                            {spatial_row(r.scene.label, d)}));
   f.details = Json{{"scene", meta.fields()}, {"checks", Json{check_details(qs[0]), check_details(qs[1])}},
-                   {"spatial", spatial_details(d)}, {"seconds", r.seconds}, {"collisions", r.collisions},
+                   {"spatial", spatial_details(d)}, {"collision_rate_over_enskog", rate_details(rate)},
+                   {"seconds", r.seconds}, {"collisions", r.collisions},
                    {"collapsed_replicas", r.collapsed}};
   return f;
 }
@@ -557,7 +654,10 @@ FigureResult figure1(const FigureContext& ctx) {
   p.provenance = Provenance::for_command("paper").set("figure", 1).set("eps", eps).set("beta0", beta0).set("q", q);
   p.data = {d};
   Panel pa{"", "impact angle gamma", "beta"};
-  pa.key = "bottom left";
+  // Every corner has curves under it: the key goes in two rows above beta0 = 0.5, where no curve is.
+  pa.key = "top left horizontal maxrows 2";
+  pa.y_min = -1.05;
+  pa.y_max = 0.85;
   for (std::size_t j = 0; j < mus.size(); ++j) {
     const int c = static_cast<int>(j) + 1;
     pa.curves.push_back({0, 1, 2 + 2 * c - 2, 0, CurveStyle::lines, fmt::format("mu = {}", mus[j]), c});
@@ -768,6 +868,7 @@ FigureResult figure7(const FigureContext& ctx) {
   const FoldPoint fp = mu1_fold(eps, beta0, 0.4);
   std::vector<std::vector<std::string>> brows;
   bool behaviour = true;
+  std::vector<std::vector<CoolingPoint>> coinciding;  // mu = 0.5, 1, inf
   for (double mu : mus) {
     d.columns.push_back(fmt::format("T(mu={})", mu));
     d.columns.push_back(fmt::format("R(mu={})", mu));
@@ -776,6 +877,7 @@ FigureResult figure7(const FigureContext& ctx) {
       d.rows[i].push_back(r.points[i].T);
       d.rows[i].push_back(r.points[i].R);
     }
+    if (mu >= 0.5) coinciding.push_back(r.points);
     // Late times: R constant below mu1 (over the last two decades), decaying like Haff above it.
     const double late = r.points.back().R / r.points[r.points.size() - 9].R;
     const bool survives = late > 0.5;
@@ -806,6 +908,21 @@ FigureResult figure7(const FigureContext& ctx) {
   f.notes.push_back(fmt::format("The paper prints mu1 = {} (caption of Fig. 7); that is {} to five digits ({:.7f}); "
                                 "the fold of Eq. (23) is at mu1 = {:.7f}, {:.2g} below it (docs/phase.md).",
                                 pv.text, d2 < d1 ? "mu2(0.97)" : "mu1", d2 < d1 ? mu2(eps) : fp.mu1, fp.mu1, d1));
+  {
+    // With beta0 = -0.99 a contact sticks unless it is nearly grazing, so from mu = 0.5 on almost every collision
+    // sticks and the curves lie on each other: say by how much they differ.
+    double dT = 0, dR = 0;
+    for (const auto& pts : coinciding)
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        dT = std::max(dT, std::abs(pts[i].T / coinciding.back()[i].T - 1.0));
+        if (coinciding.back()[i].R > 0) dR = std::max(dR, std::abs(pts[i].R / coinciding.back()[i].R - 1.0));
+      }
+    f.notes.push_back(fmt::format("The curves of mu = 0.5, 1 and inf lie on each other: with beta0 = -0.99 a contact "
+                                  "sticks unless it is nearly grazing, so from mu = 0.5 on almost every collision "
+                                  "sticks as with mu = inf; T and R of mu = 0.5 and 1 differ from those of mu = inf "
+                                  "by at most {:.2g} and {:.2g} (relative) over the plotted tau.",
+                                  dT, dR));
+  }
   if (!behaviour) add_difference(f, "R survives on the wrong side of mu1");
   Plot p;
   p.title = "Fig. 7: Eq. (18) for eps = 0.97, beta0 = -0.99 and several mu";
@@ -1003,13 +1120,20 @@ FigureResult figure10(const FigureContext& ctx) {
   f.reference = 1;
   Plot p;
   p.title = "Fig. 10: R and T for several beta_min (lines: Eq. 18 with the floor; bars: MD; points: DSMC)";
-  p.provenance = scene_provenance(family.front()).set("figure", 10).set("beta_min", "see the key");
+  std::vector<std::string> floors;
+  for (const auto& sc : family) floors.push_back(fmt::format("{}", sc.material.beta_min));
+  p.provenance = scene_provenance(family.front())
+                     .set("figure", 10)
+                     .set("scene", "Fig. 10")
+                     .set("beta_min", fmt::format("{}", fmt::join(floors, ", ")));
   p.columns = 2;
-  Panel pR{"R", "tau", "R", AxisScale::log, AxisScale::log}, pT{"T", "tau", "T", AxisScale::log, AxisScale::log};
-  Panel pq{"R / R theory (bars: MD; open points: DSMC)", "tau", "ratio", AxisScale::log, AxisScale::automatic};
-  Panel ps{"local slope d ln R / d ln tau (Haff: -2)", "tau", "slope", AxisScale::log, AxisScale::linear};
+  Panel pR{"R (lines: theory; filled circles: MD; open triangles: DSMC)", "tau", "R", AxisScale::log, AxisScale::log},
+      pT{"T (lines: theory; filled circles: MD; open triangles: DSMC)", "tau", "T", AxisScale::log, AxisScale::log};
+  Panel pq{"R / R theory (bars: MD; open triangles: DSMC)", "tau", "ratio", AxisScale::log, AxisScale::automatic};
+  Panel ps{"local slope d ln R / d ln tau (Haff: -2; lines: theory, open circles: MD)", "tau", "slope",
+           AxisScale::log, AxisScale::linear};
   pR.key = pT.key = "bottom left";
-  pq.key = "top left";
+  pq.key = "bottom right";
   ps.key = "top right";  // the slopes end at -2, where a key at the bottom would cover them
   pq.y_line = 1;
   ps.y_line = -2;
@@ -1018,12 +1142,14 @@ FigureResult figure10(const FigureContext& ctx) {
   std::vector<double> R_end;
   std::vector<QuantityCheck> all;
   std::vector<std::string> what;
+  std::vector<Why> whys;
   for (std::size_t j = 0; j < runs.size(); ++j) {
     const SceneRun& r = runs[j];
     const FinalDiagnostics d = diagnose(r);
     const bool median_R = d.fast_share.median > paper_median_share;
     const std::vector<QuantityCheck> qs{check_quantity(r, 0, false), check_quantity(r, 1, median_R)};
-    explain(f, qs, d, fmt::format("beta_min = {}", r.scene.material.beta_min));
+    const RateCheck rate = rate_check(r);
+    explain(whys, qs, d, rate, fmt::format("beta_min = {}", r.scene.material.beta_min));
     for (const auto& q : qs) {
       all.push_back(q);
       what.push_back(fmt::format("{}/theory, beta_min = {}", q.name, r.scene.material.beta_min));
@@ -1048,25 +1174,29 @@ FigureResult figure10(const FigureContext& ctx) {
     p.data.push_back(dd);
     const int c = static_cast<int>(j) + 1;
     const std::string lab = fmt::format("beta_min = {}", r.scene.material.beta_min);
-    pR.curves.push_back({j, 1, 2, 0, CurveStyle::lines, lab, c});
-    pR.curves.push_back({j, 1, 3, 4, CurveStyle::error_bars, "", c});
-    pR.curves.push_back({j, 1, 11, 0, CurveStyle::points, "", c});
-    pT.curves.push_back({j, 1, 5, 0, CurveStyle::lines, lab, c});
-    pT.curves.push_back({j, 1, 6, 7, CurveStyle::error_bars, "", c});
-    pT.curves.push_back({j, 1, 12, 0, CurveStyle::points, "", c});
+    // Markers first, the theory's lines last (drawn on top, so the markers do not hide them); DSMC open
+    // triangles (dash 2), MD filled circles with bars.
+    pR.curves.insert(pR.curves.begin() + static_cast<std::ptrdiff_t>(2 * j),
+                     {{j, 1, 3, 4, CurveStyle::error_bars, "", c}, {j, 1, 11, 0, CurveStyle::points, "", c, 2}});
+    pR.curves.push_back({j, 1, 2, 0, CurveStyle::lines, lab, c, 1, 1.5});
+    pT.curves.insert(pT.curves.begin() + static_cast<std::ptrdiff_t>(2 * j),
+                     {{j, 1, 6, 7, CurveStyle::error_bars, "", c}, {j, 1, 12, 0, CurveStyle::points, "", c, 2}});
+    pT.curves.push_back({j, 1, 5, 0, CurveStyle::lines, lab, c, 1, 1.5});
     pq.curves.push_back({j, 1, 8, 14, CurveStyle::error_bars, lab, c});
-    pq.curves.push_back({j, 1, 13, 0, CurveStyle::points, "", c});
+    pq.curves.push_back({j, 1, 13, 0, CurveStyle::points, "", c, 2});
     ps.curves.push_back({j, 1, 9, 0, CurveStyle::lines, lab + " theory", c});
     ps.curves.push_back({j, 1, 10, 0, CurveStyle::points, "", c});
     spatial_rows.push_back(spatial_row(r.scene.label, d));
     Json sp = spatial_details(d);
     sp["beta_min"] = r.scene.material.beta_min;
+    sp["collision_rate_over_enskog"] = rate_details(rate);
     spatial.push_back(sp);
     end_rows.push_back({fmt::format("{}", r.scene.material.beta_min), fmt::format("{:g}", r.scene.tc),
                         std::to_string(r.md.size()), std::to_string(r.collapsed), std::to_string(r.tc_elastic),
                         g4(r.R_th.back()), qs[1].md.text(), qs[1].ds.text(), qs[0].md.text(), qs[0].ds.text(),
-                        fmt::format("{:.1f}", r.seconds)});
+                        fmt::format("{:.4f} ± {:.4f}", rate.ratio, rate.ratio_se), fmt::format("{:.1f}", r.seconds)});
   }
+  set_why(f, whys);
   const std::string worst = judge(f, all, what);
   f.quantity = f.verdict == verdict_agrees
                    ? fmt::format("T/T_theory and R/T_theory at tau = {:g}", family.front().tau_max)
@@ -1085,7 +1215,8 @@ FigureResult figure10(const FigureContext& ctx) {
                                        "spinners hold more than {} of E_rot), as the verdict.",
                                        family.front().tau_max, paper_median_share),
                            {"beta_min", "t_c", "replicas", "collapsed", "t_c-elastic collisions", "R theory",
-                            "R MD/theory", "R DSMC/theory", "T MD/theory", "T DSMC/theory", "seconds"},
+                            "R MD/theory", "R DSMC/theory", "T MD/theory", "T DSMC/theory",
+                            "collision rate over Enskog's, MD/DSMC", "seconds"},
                            end_rows));
   f.tables.push_back(table("Spatial diagnostics of the final MD snapshots (roughcool analyze, grid 4).", spatial_header,
                            spatial_rows));
@@ -1206,6 +1337,23 @@ double welch_dof(const Estimate& a, const Estimate& b) {
   if (!(a.dof() > 0) || !(b.dof() > 0) || !std::isfinite(va) || !std::isfinite(vb)) return 0;
   if (va + vb == 0) return a.dof() + b.dof();
   return (va + vb) * (va + vb) / (va * va / a.dof() + vb * vb / b.dof());
+}
+
+double md_vs_dsmc_dof(const Estimate& md, const Estimate& ds) {
+  return std::min({welch_dof(md, ds), md.dof(), ds.dof()});
+}
+
+double enskog_rate_ratio(const std::vector<sim::Row>& rows) {
+  if (rows.size() < 2) return nan;
+  double integral = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const sim::Row &a = rows[i - 1], &b = rows[i];
+    if (!(b.tau > a.tau) || !(a.T >= 0) || !(b.T >= 0)) return nan;
+    integral += a.tau > 0 ? 0.5 * (std::sqrt(a.T) * a.tau + std::sqrt(b.T) * b.tau) * std::log(b.tau / a.tau)
+                          : 0.5 * (std::sqrt(a.T) + std::sqrt(b.T)) * (b.tau - a.tau);
+  }
+  integral *= 0.75;
+  return integral > 0 ? (rows.back().collisions_per_particle - rows.front().collisions_per_particle) / integral : nan;
 }
 
 double Estimate::sigmas_from(const Estimate& o) const {

@@ -306,7 +306,8 @@ void Report::write() const {
                       "cooling (T_rot = 0), {} at the stationary ratio of the theory. Above 1 a shear (vortex) mode "
                       "of the box grows and the state goes inhomogeneous, which the homogeneous theory does not "
                       "describe ({}).\n\n",
-                      b.L, ratio(b.L_over_Lc_start), ratio(b.L_over_Lc_hcs), b.method);
+                      b.L, ratio(b.L_over_Lc_start),
+                      b.L_over_Lc_hcs ? ratio(b.L_over_Lc_hcs) : fmt::format("{} ({})", "-", b.why_no_hcs), b.method);
   }
   md += fmt::format("## Cooling: theory against simulation\n\n{} collisions in {:.1f} s ({:.3g} collisions/s).\n\n",
                     collisions_, sim_seconds_, sim_seconds_ > 0 ? collisions_ / sim_seconds_ : 0.0);

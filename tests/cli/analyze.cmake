@@ -4,6 +4,10 @@
 # h5py example of docs/snapshots.md on a real snapshot and a snapshot changed by h5py (when a Python with h5py is
 # installed).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
+  roughcool_cli_test(analyze_grid_not_an_integer 2 "--grid: grid = x is not an integer: allowed an integer in \\[2, 100\\]"
+                     analyze --grid x none.h5)
+  roughcool_cli_test(analyze_grid_fraction 2 "--grid: grid = 2.5 is not an integer: allowed an integer in \\[2, 100\\]"
+                     analyze --grid 2.5 none.h5)
   roughcool_cli_test(analyze_grid_below_range 2 "--grid: grid = 1 is out of range: allowed an integer in \\[2, 100\\]"
                      analyze --grid 1 missing.h5)
   # CLI11 said "snapshots is required".
@@ -69,6 +73,10 @@ analyze_matches(ARGS ${s2} ${s4} --json
   PATTERNS "^{\"meta\":{\"program\":\"roughcool\"" "\"flow_energy_fraction\":[-0-9.e]+,\"flow_energy_fraction_se\":"
            "\"homogeneous\":true" "\"pairs\":1," "\"lognormal_verdict\":\"(consistent|rejected|mixed)"
            "\"a11\":[-0-9.e]+,\"a11_se\":")
+# The metadata say what the analysed snapshots were run with: their material, seed and stream.
+analyze_matches(ARGS ${s2} ${s4} --json
+  PATTERNS "\"source_command\":\"sim\",\"eps\":0\.9,\"mu\":0\.5,\"beta0\":0\.5,\"beta_min\":-1\.0?,"
+           "\"seed\":3,\"stream\":0,")
 analyze_matches(ARGS ${s4} --grid 5
   PATTERNS "spatial.grid = 5\n" "spatial.homogeneous = (true|false)\n" "spin.fast_spinner_count = [0-9]+\n"
            "persistence = not applicable")

@@ -23,3 +23,8 @@ roughcool_cli_test(unexpected_positional_named 2 "unexpected argument 'extra' fo
 roughcool_cli_test(unknown_option_named 2 "unknown option '--bogus' for cool \\(its options: roughcool cool --help\\)" cool --bogus 1)
 roughcool_cli_test(option_value_missing 2 "--eps: a value is missing after it" cool --eps)
 roughcool_cli_test(option_given_twice 2 "--eps: given more than once. give it once \\(roughcool cool --help\\)" cool --eps 1 --eps 0.5)
+# The README's sim and analyze commands, as it shows them.
+add_test(NAME cli_readme_commands
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DREADME=${PROJECT_SOURCE_DIR}/README.md
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_readme -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme.cmake)
+set_tests_properties(cli_readme_commands PROPERTIES TIMEOUT 300)

@@ -28,7 +28,8 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
                      -o ${CMAKE_CURRENT_BINARY_DIR}/cli_report_fig10_tc)
   add_test(NAME cli_paper_quick
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:roughcool> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_paper
-            -DDOC=${PROJECT_SOURCE_DIR}/docs/paper.md -P ${CMAKE_CURRENT_LIST_FILE})
+            -DDOC=${PROJECT_SOURCE_DIR}/docs/paper.md -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -P ${CMAKE_CURRENT_LIST_FILE})
   set_tests_properties(cli_paper_quick PROPERTIES TIMEOUT 400 FIXTURES_SETUP paper_page)
   # The page in headless Chromium: every image loads (skipped, saying so, when chromium is not installed).
   add_test(NAME cli_paper_page_in_chromium
@@ -58,6 +59,20 @@ foreach(line ${doc_lines})
   list(FIND runs_here "${cmd}" found)
   if(found EQUAL -1)
     message(FATAL_ERROR "docs/paper.md shows `${cmd}`, which no test runs")
+  endif()
+endforeach()
+# The README's paper command, too.
+file(STRINGS ${README} readme_lines REGEX "^    build/apps/roughcool paper ")
+if(NOT readme_lines)
+  message(FATAL_ERROR "the README shows no `roughcool paper` command")
+endif()
+foreach(line ${readme_lines})
+  string(REGEX REPLACE "#.*" "" cmd "${line}")
+  string(STRIP "${cmd}" cmd)
+  string(REGEX REPLACE "^build/apps/" "" cmd "${cmd}")
+  list(FIND runs_here "${cmd}" found)
+  if(found EQUAL -1)
+    message(FATAL_ERROR "the README shows `${cmd}`, which no test runs")
   endif()
 endforeach()
 
@@ -100,6 +115,22 @@ foreach(i RANGE ${last})
     endif()
     if(sigma GREATER 3 AND sigma LESS_EQUAL critical AND NOT verdict STREQUAL "undetermined")
       message(FATAL_ERROR "figure ${fig}: ${sigma} sigma from 2 replicas is '${verdict}', not undetermined")
+    endif()
+    # MD against DSMC by the same caveat: with 2 MD replicas nothing short of the 1-dof critical value differs,
+    # and a difference of MD from DSMC names a measured reason even where MD agrees with the theory.
+    string(JSON md_ds_sigma GET "${out}" figures ${i} md_vs_dsmc_sigma)
+    string(JSON md_ds_dof GET "${out}" figures ${i} md_vs_dsmc_dof)
+    if(md_ds_dof GREATER 1)
+      message(FATAL_ERROR "figure ${fig}: MD vs DSMC at ${md_ds_dof} dof from 2 MD replicas, more than 1")
+    endif()
+    if(md_ds STREQUAL "differs" AND md_ds_sigma LESS 235.7)
+      message(FATAL_ERROR "figure ${fig}: MD vs DSMC differs at ${md_ds_sigma} sigma from 2 replicas")
+    endif()
+    if(md_ds STREQUAL "differs")
+      string(JSON nr LENGTH "${out}" figures ${i} reasons)
+      if(nr EQUAL 0)
+        message(FATAL_ERROR "figure ${fig}: MD differs from DSMC without a reason")
+      endif()
     endif()
     if(verdict STREQUAL "undetermined")
       string(JSON reasons GET "${out}" figures ${i} reasons)
@@ -262,7 +293,7 @@ endif()
 # Another run's parameters into that directory: refused without --force.
 execute_process(COMMAND ${EXE} paper --quick --seed 2 --out quick WORKING_DIRECTORY ${WORK}
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
-if(NOT rc EQUAL 2 OR NOT err MATCHES "other parameters")
+if(NOT rc EQUAL 2 OR NOT err MATCHES "other parameters \\(seeds? = [^)]*1[^)]* there, [^)]*2[^)]* here\\)")
   message(FATAL_ERROR "a run with other parameters was not refused (${rc}): ${err}")
 endif()
 

@@ -44,7 +44,7 @@ if [ -n "$mpiexec" ]; then
     grep -qF "roughcool: error: $want" mpi_bad.txt || fail "mpirun -n 3 roughcool sweep $*: no '$want': $(cat mpi_bad.txt)"
   }
   bad_once "--grid 'eps=0.5:x:3': field HI = 'x' is not a finite number" --grid eps=0.5:x:3 --out bad1
-  bad_once "--N: N = abc is out of range" --engine dsmc --grid mu=0.1 --N abc --out bad2
+  bad_once "--N: N = abc is not an integer" --engine dsmc --grid mu=0.1 --N abc --out bad2
   bad_once "output directory 'd1' holds a different sweep" --engine dsmc --grid mu=0.05,0.5 eps=0.7,0.9 --N 300 \
            --tau-max 20 --replicas 2 --seed 4 --out d1
   echo "bad input under mpirun -n 3: one line, exit 2"

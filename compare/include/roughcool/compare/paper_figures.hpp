@@ -11,6 +11,7 @@
 
 #include "roughcool/compare/analyze.hpp"
 #include "roughcool/compare/paper.hpp"
+#include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/shear_instability.hpp"
 #include "roughcool/theory/material.hpp"
 
@@ -106,6 +107,16 @@ struct Estimate {
 };
 /// The Welch-Satterthwaite degrees of freedom of the difference of two estimates (NaN spreads: 0).
 double welch_dof(const Estimate& a, const Estimate& b);
+/// The degrees of freedom of the test of MD against DSMC: Welch-Satterthwaite's, but no more than those of the
+/// side with fewer replicas (n - 1), so that a standard error from two replicas is never trusted further than
+/// its one degree of freedom (with 2 MD replicas nothing short of the 1-dof critical value differs).
+double md_vs_dsmc_dof(const Estimate& md, const Estimate& ds);
+
+/// The collision rate of one run over Enskog's: the collisions per particle from tau = 0 to the last row divided
+/// by the integral of (3/4) sqrt(T) d tau over the rows (trapezoid in ln tau of sqrt(T) tau, in tau on the first
+/// interval). 1 for a gas that collides at the Enskog rate of its temperature with the Carnahan-Starling g(sigma)
+/// the time unit tau contains (molecular chaos, Maxwellian velocities); NaN with fewer than two rows.
+double enskog_rate_ratio(const std::vector<sim::Row>& rows);
 /// The Estimate of per-replica values x (log: the values must be positive; others are dropped).
 Estimate estimate(std::vector<double> x, bool log);
 

@@ -1,0 +1,25 @@
+# The README's "A few commands" that are run here: `sim` (with its snapshot) and `analyze` of that snapshot, as the
+# README shows them, in a scratch directory (run as cmake -DEXE=... -DREADME=... -DWORK=... -P readme.cmake). The
+# README's `paper` command is the one cli_paper_quick runs (tests/cli/paper.cmake checks it is).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+file(STRINGS ${README} lines REGEX "^    build/apps/roughcool (sim|analyze) ")
+list(LENGTH lines n)
+if(NOT n EQUAL 2)
+  message(FATAL_ERROR "the README shows ${n} sim and analyze commands, not 2: ${lines}")
+endif()
+foreach(line ${lines})
+  string(REGEX REPLACE "#.*" "" cmd "${line}")
+  string(STRIP "${cmd}" cmd)
+  string(REGEX REPLACE "^build/apps/roughcool " "" cmd "${cmd}")
+  separate_arguments(args UNIX_COMMAND "${cmd}")
+  execute_process(COMMAND ${EXE} ${args} WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "the README's `roughcool ${cmd}` failed (${rc}): ${err}")
+  endif()
+endforeach()
+if(NOT out MATCHES "spin\\.fast_spinner_count = [0-9]+")
+  message(FATAL_ERROR "the README's analyze printed no spin census: ${out}")
+endif()
+message(STATUS "the README's sim and analyze commands ran")
