@@ -127,7 +127,9 @@ int main(int argc, char** argv) {
     // --resume).
     for (const auto* sub : app.get_subcommands()) command = sub;
     const bool resume = e.resumable() && command != nullptr && command->get_option_no_throw("--resume") != nullptr;
-    return app::bad_input(fmt::format("{} ({}--force, or another --out)", e.what(), resume ? "--resume, " : ""));
+    std::string what = e.what();
+    if (const auto at = what.find("resume that run, "); !resume && at != std::string::npos) what.erase(at, 17);
+    return app::bad_input(fmt::format("{} ({}--force, or another --out)", what, resume ? "--resume, " : ""));
   } catch (const InputError& e) {
     return app::bad_input(e.what());
   } catch (const std::exception& e) {

@@ -25,6 +25,10 @@ void validate(const RunOptions& o) {
   if (o.tau_max > sim_max_tau)
     throw InvalidParameter("tau-max", fmt::format("(0, {:g}] for the event-driven simulation", sim_max_tau), o.tau_max);
   if (!(o.checkpoint_seconds >= 0.0)) throw InvalidParameter("checkpoint-every", "[0, inf) seconds", o.checkpoint_seconds);
+  // Found before the work rather than at the first checkpoint, after it.
+  const std::filesystem::path ckpt = std::filesystem::path(o.dir) / "checkpoint.bin";
+  if (std::error_code ec; !o.dir.empty() && o.checkpoints && std::filesystem::is_directory(ckpt, ec))
+    throw InputError(fmt::format("cannot write checkpoint '{}': it is a directory", ckpt.string()));
 }
 
 Provenance run_provenance(const Params& p, const RunOptions& o) {
@@ -134,9 +138,6 @@ SimRunResult run(const Params& params, const RunOptions& opts, const Progress& p
   validate(params);
   validate(opts);
   const std::string ckpt = opts.dir.empty() ? std::string() : (std::filesystem::path(opts.dir) / "checkpoint.bin").string();
-  // Found before the work rather than at the first checkpoint, after it.
-  if (std::error_code ec; !ckpt.empty() && opts.checkpoints && std::filesystem::is_directory(ckpt, ec))
-    throw InputError(fmt::format("cannot write checkpoint '{}': it is a directory", ckpt));
 
   SimRunResult res;
   std::vector<Row> rows;

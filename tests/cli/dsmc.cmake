@@ -56,7 +56,7 @@ add_test(NAME cli_dsmc_taken_directory_no_resume_offered
   COMMAND bash -c "rm -rf dsmc_taken && $<TARGET_FILE:roughcool> sim --N 200 --tau-max 1 --out dsmc_taken >/dev/null 2>&1 && $<TARGET_FILE:roughcool> dsmc --N 200 --tau-max 1 --out dsmc_taken 2>&1 | head -1"
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli_dsmc_taken_directory_no_resume_offered PROPERTIES PASS_REGULAR_EXPRESSION
-  "\\(--force, or another --out\\)$" FAIL_REGULAR_EXPRESSION "--resume")
+  "replace its files or choose another directory \\(--force, or another --out\\)" FAIL_REGULAR_EXPRESSION "resume")
 # A run expected to take more than a minute says so before it starts: its collisions and about how long they take
 # (killed after 5 s: only the first line matters).
 add_test(NAME cli_dsmc_announces_a_long_run

@@ -1,12 +1,12 @@
-# The README's "A few commands" that are run here: `sim` (with its snapshot) and `analyze` of that snapshot, as the
-# README shows them, in a scratch directory (run as cmake -DEXE=... -DREADME=... -DWORK=... -P readme.cmake). The
+# The README's "A few commands", run here as the README shows them (`analyze` reads the snapshot of `sim`), in a
+# scratch directory (run as cmake -DEXE=... -DREADME=... -DWORK=... -P readme.cmake). The
 # README's `paper` command is the one cli_paper_quick runs (tests/cli/paper.cmake checks it is).
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
-file(STRINGS ${README} lines REGEX "^    build/apps/roughcool (sim|analyze) ")
+file(STRINGS ${README} lines REGEX "^    build/apps/roughcool (cool|ratio|mu1|phase|sim|analyze|rates|dsmc|derive) ")
 list(LENGTH lines n)
-if(NOT n EQUAL 2)
-  message(FATAL_ERROR "the README shows ${n} sim and analyze commands, not 2: ${lines}")
+if(NOT n EQUAL 9)
+  message(FATAL_ERROR "the README shows ${n} of the commands run here, not 9: ${lines}")
 endif()
 foreach(line ${lines})
   string(REGEX REPLACE "#.*" "" cmd "${line}")
@@ -18,8 +18,12 @@ foreach(line ${lines})
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "the README's `roughcool ${cmd}` failed (${rc}): ${err}")
   endif()
+  if(cmd MATCHES "^analyze ")
+    set(analyzed "${out}")
+  endif()
 endforeach()
+set(out "${analyzed}")
 if(NOT out MATCHES "spin\\.fast_spinner_count = [0-9]+")
   message(FATAL_ERROR "the README's analyze printed no spin census: ${out}")
 endif()
-message(STATUS "the README's sim and analyze commands ran")
+message(STATUS "the README's commands ran")
