@@ -190,6 +190,12 @@ std::string build_image(const Snapshot& s) {
 
 bool has_attribute(hid_t loc, const char* name) { return H5Aexists(loc, name) > 0; }
 
+// The bytes the file holds for an attribute must be those its type and shape need: the library copies the type's
+// size times the count out of a buffer of the stored size without comparing the two.
+void check_stored_size(hid_t a, const char* name, hsize_t needed) {
+  if (H5Aget_storage_size(a) != needed) throw Hdf5Failure(name);
+}
+
 template <class T>
 T get_number(hid_t loc, const char* name, hid_t mem_type) {
   if (!has_attribute(loc, name)) throw Hdf5Failure(name);
@@ -198,6 +204,9 @@ T get_number(hid_t loc, const char* name, hid_t mem_type) {
   Handle t(H5Aget_type(a), H5Tclose, name);
   const H5T_class_t c = H5Tget_class(t);
   if (H5Sget_simple_extent_npoints(space) != 1 || (c != H5T_INTEGER && c != H5T_FLOAT)) throw Hdf5Failure(name);
+  const std::size_t size = H5Tget_size(t);  // 16 bytes at most: a number of any wider type is not ours
+  if (size == 0 || size > 16) throw Hdf5Failure(name);
+  check_stored_size(a, name, size);
   T x{};
   checked(H5Aread(a, mem_type, &x), name, 0);
   return x;
@@ -212,6 +221,9 @@ std::string get_string(hid_t loc, const char* name) {
   Handle t(H5Aget_type(a), H5Tclose, name);
   if (H5Tget_class(t) != H5T_STRING || H5Tis_variable_str(t) <= 0 || H5Sget_simple_extent_npoints(space) != 1)
     throw Hdf5Failure(name);
+  // A variable-length string is stored as its length (4 bytes), the address of its global heap collection (8, as
+  // untrusted_hdf5 requires) and its index there (4).
+  check_stored_size(a, name, 16);
   const Handle mem = utf8_string_type();
   char* p = nullptr;
   checked(H5Aread(a, mem, &p), name, 0);
