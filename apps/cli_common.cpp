@@ -77,7 +77,9 @@ CLI::Validator count_in_range(const std::string& name, double lo, double hi) {
   return CLI::Validator(
       [name, lo, hi, range](std::string& text) -> std::string {
         double x = 0;
-        const bool read = CLI::detail::lexical_cast(text, x);
+        // " 5" is refused as the numbers of the other options are (strtod would skip the blank).
+        const bool read = !text.empty() && !std::isspace(static_cast<unsigned char>(text.front())) &&
+                          CLI::detail::lexical_cast(text, x);
         if (read && x >= lo && x <= hi && x == std::floor(x)) {
           text = std::to_string(static_cast<long long>(x));  // "1e3" -> "1000", which the integer option reads
           return {};

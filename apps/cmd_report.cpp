@@ -1,7 +1,9 @@
 // roughcool report: theory against simulation for one scene of the paper, with Gaussian-breakdown diagnostics.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 #include <memory>
 
 #include <iostream>
@@ -10,6 +12,8 @@
 #include "command_registry.hpp"
 #include "output.hpp"
 #include "roughcool/compare/report.hpp"
+#include "roughcool/compare/run_cost.hpp"
+#include "roughcool/sim/run.hpp"
 #include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -59,7 +63,22 @@ ReportResult run_report(const ReportArgs& a) {
   c.scene = scene + changed;
   c.plots = !a.no_plots;
   if (c.out_dir.empty()) c.out_dir = "report-" + scene;
-  auto report = std::make_shared<compare::Report>(c);
+  auto report = std::make_shared<compare::Report>(c);  // validated: the cost below is of a run that will go ahead
+  // The work by Eq. (18) at the engines' single-core rates (docs/benchmarks.md), the replicas shared among the cores.
+  const double md = sim::estimated_run_collisions(c.N, compare::cooling_collision_estimate(m), c.tau_max, c.replicas,
+                                                  sim::Params{}.equilibration);
+  const double dsmc = c.dsmc_N > 0 ? sim::estimated_run_collisions(c.dsmc_N, compare::cooling_collision_estimate(m),
+                                                                    c.tau_max, c.replicas)
+                                   : 0.0;
+  const int cores = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int parallel = std::max(1, std::min(c.replicas, cores));
+  announce_long_work("report",
+                     fmt::format("about {:.2g} event-driven and {:.2g} DSMC collisions (by Eq. (18)), at {:.1g} and "
+                                 "{:.1g} collisions per second on {}",
+                                 md, dsmc, single_core_collision_rate(false, c.N), single_core_collision_rate(true, c.dsmc_N),
+                                 parallel == 1 ? std::string("one core") : fmt::format("each of {} cores", parallel)),
+                     (md / single_core_collision_rate(false, c.N) +
+                      (c.dsmc_N > 0 ? dsmc / single_core_collision_rate(true, c.dsmc_N) : 0.0)) / parallel);
   report->run();
   return {report};
 }

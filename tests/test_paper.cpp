@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "roughcool/compare/paper.hpp"
+#include "fixtures.hpp"
 #include "roughcool/theory/error.hpp"
 
 using namespace roughcool;
@@ -80,9 +81,7 @@ TEST_CASE("a record with an unknown verdict or missing fields is refused") {
 }
 
 TEST_CASE("the output directory: refused when it holds files of no run, replicas out of range refused") {
-  const fs::path dir = fs::temp_directory_path() / "roughcool_test_paper_dir";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = test::fresh_dir("paper_dir");
   std::ofstream(dir / "notes.txt") << "mine\n";
   PaperConfig c;
   c.quick = true;
@@ -111,7 +110,7 @@ TEST_CASE("the output directory: refused when it holds files of no run, replicas
 TEST_CASE("the provenance states the packing fraction and its reading, by name") {
   PaperConfig c;
   c.quick = true;
-  c.out_dir = (fs::temp_directory_path() / "roughcool_test_paper_not_made").string();
+  c.out_dir = test::scratch_file("paper_not_made").string();
   const auto diameter = Paper(c).provenance().fields();
   CHECK(diameter["phi"].get<double>() == 0.101 / 8);
   CHECK(diameter["paper_density"] == "diameter");
@@ -127,7 +126,7 @@ TEST_CASE("the provenance states the packing fraction and its reading, by name")
 TEST_CASE("the sigma of a run with few replicas carry a caveat: the quick mode's 2 replicas are not reliable") {
   PaperConfig c;
   c.quick = true;
-  c.out_dir = (fs::temp_directory_path() / "roughcool_test_paper_not_made").string();
+  c.out_dir = test::scratch_file("paper_not_made").string();
   const Paper quick(c);
   CHECK(quick.replicas() == 2);
   CHECK_FALSE(quick.sigma_reliable());
@@ -149,7 +148,7 @@ TEST_CASE("the sigma of a run with few replicas carry a caveat: the quick mode's
 TEST_CASE("a page without plots says so above its verdict table") {
   PaperConfig c;
   c.quick = true;
-  c.out_dir = (fs::temp_directory_path() / "roughcool_test_paper_not_made").string();
+  c.out_dir = test::scratch_file("paper_not_made").string();
   const auto has = [](const std::vector<PageNote>& notes, const std::string& text) {
     for (const auto& n : notes)
       if (n.text.find(text) != std::string::npos) return n.caveat;

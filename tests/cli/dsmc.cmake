@@ -3,6 +3,7 @@
 # `cmake -DEXE=... -DWORK=... -P` it is the scripted test below, which runs several commands in sequence.
 if(NOT CMAKE_SCRIPT_MODE_FILE)
 # roughcool dsmc: bad input is one line and exit code 2.
+roughcool_cli_test(dsmc_N_leading_blank_not_an_integer 2 "--N: N =  5 is not an integer" dsmc --N " 5" --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_N_1 2 "N = 1 is out of range" dsmc --N 1 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_N_2_refused 2 "--N: N = 2 is out of range: allowed an integer in \\[3, 2\\^30\\]" dsmc --N 2 --tau-max 1 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_dsmc_bad)
 roughcool_cli_test(dsmc_help_says_why_3_spheres 0 ">= 3: two spheres alone keep their spin difference" dsmc --help)

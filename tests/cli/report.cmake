@@ -76,6 +76,12 @@ roughcool_cli_test(report_threads_1e9_range 2 "--threads: threads = 1e9 is out o
 # The report's ln|omega| histogram: counts on a log axis (a linear density axis hides the fast spinners).
 roughcool_cli_file_test(plot_report_histogram_log_counts cli_plot_report/spin_histogram.gp "set logscale y"
                         report --N 400 --dsmc-N 0 --tau-max 0.2 --replicas 1 --no-plots --force -o cli_plot_report)
+# Hours of work (1000 replicas) are said before they start (killed after 5 s: only the first line matters).
+add_test(NAME cli_report_announces_a_long_run
+  COMMAND bash -c "timeout -s KILL 5 $<TARGET_FILE:roughcool> report --replicas 1000 --no-plots --force -o cli_report_long 2>&1 >/dev/null | head -1"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli_report_announces_a_long_run PROPERTIES PASS_REGULAR_EXPRESSION
+  "^report: about [0-9.e+]+ event-driven and [0-9.e+]+ DSMC collisions \\(by Eq. \\(18\\)\\), at 1e\\+06 and 4e\\+06 collisions per second on (one core|each of [0-9]+ cores): some [0-9.]+ (min|h)")
 return()
 endif()
 
