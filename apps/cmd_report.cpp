@@ -14,6 +14,7 @@
 #include "roughcool/compare/report.hpp"
 #include "roughcool/compare/run_cost.hpp"
 #include "roughcool/sim/run.hpp"
+#include "series_output.hpp"
 #include "roughcool/sim/protocol.hpp"
 #include "roughcool/theory/error.hpp"
 
@@ -70,8 +71,7 @@ ReportResult run_report(const ReportArgs& a) {
   const double dsmc = c.dsmc_N > 0 ? sim::estimated_run_collisions(c.dsmc_N, compare::cooling_collision_estimate(m),
                                                                     c.tau_max, c.replicas)
                                    : 0.0;
-  const int cores = c.threads > 0 ? c.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int parallel = std::max(1, std::min(c.replicas, cores));
+  const int parallel = parallel_replicas(c.replicas, c.threads);
   announce_long_work("report",
                      fmt::format("about {:.2g} event-driven and {:.2g} DSMC collisions (by Eq. (18)), at {:.1g} and "
                                  "{:.1g} collisions per second on {}",

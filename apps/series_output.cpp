@@ -71,10 +71,14 @@ sim::RunDirectory open_run_directory(const std::string& dir, sim::DirectoryUse u
   return sim::RunDirectory(dir, use);  // a DirectoryInUse names the options that deal with it in main()
 }
 
+int parallel_replicas(int replicas, int threads) {
+  const int cores = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::max(1, std::min(replicas, cores));
+}
+
 void announce_run_cost(std::string_view command, double collisions, std::string_view model, double per_core_rate,
                        int replicas, int threads) {
-  const int cores = threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  const int parallel = std::max(1, std::min(replicas, cores));
+  const int parallel = parallel_replicas(replicas, threads);
   const double seconds = collisions / (per_core_rate * parallel);
   // Beyond the budget the library refuses the run (check_run_cost), with the longest run within it.
   if (collisions > sim::max_run_collisions) return;

@@ -63,6 +63,8 @@ void write_series(const Provenance& meta, const Table& t, const std::string& fil
 /// Before a run expected to take more than a minute, one line on stderr: its collisions by `model`
 /// (sim::estimated_run_collisions) and the time they take at `per_core_rate` collisions per second on each core
 /// that runs a replica, so that a long run is no surprise.
+/// The cores the replicas run on at once: min(replicas, threads), threads 0 meaning all cores.
+int parallel_replicas(int replicas, int threads);
 void announce_run_cost(std::string_view command, double collisions, std::string_view model, double per_core_rate,
                        int replicas, int threads);
 
