@@ -90,7 +90,8 @@ std::string parse_error_message(const CLI::ParseError& e, const CLI::App& app) {
 /// Bad input (exit 2): one line on stderr. Under an MPI launcher every process checks the same input, so only
 /// rank 0 says it.
 int bad_input(const std::string& message) {
-  if (launched_rank() == 0) std::cerr << "roughcool: error: " << message << "\n";
+  // One write: under mpirun the launcher's own banner could otherwise land between the prefix and the message.
+  if (launched_rank() == 0) std::cerr << ("roughcool: error: " + message + "\n") << std::flush;
   return 2;
 }
 
